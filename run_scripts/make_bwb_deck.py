@@ -28,16 +28,23 @@ RBE2 arms (123456) to leading- and trailing-edge grids at every station; one IPS
 (SPLINE1) per panel on the grids of its stations. Box-beam sections from the local chord: spar
 box of width ``BOX_WIDTH`` x chord, depth t/c x chord, skins and spar webs of thickness
 ``SKIN``; aluminium. Masses: CONM2 at the beam grids, weights split over the panels by
-``WEIGHT_SPLIT`` and over the stations by local area; centre-body masses at 55 % chord put the
-c.g. (x = 495.5 in) 4 % / 7.7 % MAC behind the rigid / elastic neutral point: relaxed
-stability, so the pull-up needs nose-down control from the outboard (aft) flaps, as in the
-paper's BWB. A centreline grid at the c.g. (grid 1), joined to the beam root by a stiff bar,
-carries the SUPORT (TZ, RY) and the symmetry constraints (SPC 1246; 246 at the beam root).
+``WEIGHT_SPLIT`` and over the stations by local area. Weight 360,000 lbf: wing loading
+102 lbf/ft^2, BWB-450-like. Centre-body masses at 72 % chord put the c.g. (x = 557.1 in) far
+aft, 19.7 % / 23.3 % MAC behind the rigid / elastic neutral point (x = 479.2 / 465.0 in;
+SM = -CMY_alpha / CZ_alpha). Why: the model is calibrated so that its 2.5 g pull-up, like the
+paper's, needs the whole outboard flap authority: the lift's nose-up moment about the c.g. is
+balanced by nose-down (trailing-edge-down) control from the aft outboard flaps, and at
+minimum sum |HM| (elevator and rudder free of hinge moment) all four OUTBD flaps saturate, as
+in the paper's Table 2. This reproduces the paper's pitch demand; it is not a claim about the
+paper's aircraft. (With the c.g. 4 % MAC behind the rigid neutral point and 200,000 lbf only
+OUTBD4 saturated.) A centreline grid at the c.g. (grid 1), joined to the beam root by a stiff
+bar, carries the SUPORT (TZ, RY) and the symmetry constraints (SPC 1246; 246 at the beam root).
 
 Flight: M 0.6 at 10,000 ft (ISA, q = 2.547 psi = 366.8 psf), 2.5 g symmetric pull-up:
-TRIM URDD3 = 2.5, PITCH = 0, OUTBD2-4 FIXED at 15 deg and the other surfaces at 0 (the studies
-make them design variables), ANGLEA and ELEV FREE. PARAM WTMASS = AUNITS = 1/386.0886
-(weights in lbf; URDD3 in g). Run ``python run_scripts/make_bwb_deck.py`` (deterministic).
+TRIM URDD3 = 2.5, PITCH = 0, OUTBD1-4 FIXED at 30 deg and the other surfaces at 0 (the studies
+make them design variables), ANGLEA and ELEV FREE: trim at alpha 3.50 deg, elevator +6.81 deg
+(trailing edge down). PARAM WTMASS = AUNITS = 1/386.0886 (weights in lbf; URDD3 in g). Run
+``python run_scripts/make_bwb_deck.py`` (deterministic).
 """
 
 from math import radians, tan
@@ -88,13 +95,17 @@ E, G, NU = 1.0e7, 3.8e6, 0.32  # aluminium, psi
 STIFF_BAR = (1.0e3, 1.0e7, 1.0e7, 1.0e7)  # A, I1, I2, J of the c.g.-to-root bar
 
 # --- weight (full aircraft) and its split over the half model -----------------------------
-#: fixed surface rotations [rad] of the deck's TRIM card (the studies make them design variables)
-TRIM_FLAPS = {"OUTBD2": radians(15.0), "OUTBD3": radians(15.0), "OUTBD4": radians(15.0)}
-WEIGHT = 200_000.0  # lbf, full aircraft
+#: fixed surface rotations [rad] of the deck's TRIM card (the studies make them design
+#: variables); the aft c.g. needs nose-down control: with OUTBD2-4 at 15 deg (the former
+#: choice) the elevator would trim at +65 deg, with OUTBD1-4 at 30 deg it trims at +6.8 deg
+TRIM_FLAPS = {name: radians(30.0) for name in ("OUTBD1", "OUTBD2", "OUTBD3", "OUTBD4")}
+WEIGHT = 360_000.0  # lbf, full aircraft: 102 lbf/ft^2 on 3,542 ft^2, BWB-450-like
 WEIGHT_SPLIT = {"body": 0.62, "inboard": 0.20, "outboard": 0.17, "winglet": 0.01}
-#: chordwise position of the masses, fraction of the local chord (the body's sets the c.g.;
-#: 0.55 with TRIM_FLAPS gives a 2.5 g trim at alpha 7.7 deg with the elevator at -20.5 deg)
-MASS_CHORD_FRACTION = {"body": 0.55, "inboard": 0.40, "outboard": 0.40, "winglet": 0.40}
+#: chordwise position of the masses, fraction of the local chord. The body's sets the c.g.:
+#: 0.72 puts it 19.7 % MAC behind the rigid neutral point (23.3 % elastic), so that at minimum
+#: sum |HM| all four outboard flaps saturate (0.65: OUTBD2-4 only); with TRIM_FLAPS the 2.5 g
+#: trim is at alpha 3.50 deg with the elevator at +6.81 deg
+MASS_CHORD_FRACTION = {"body": 0.72, "inboard": 0.40, "outboard": 0.40, "winglet": 0.40}
 G_INCH = 386.0886  # in/s^2
 
 # --- flight condition ---------------------------------------------------------------------
@@ -373,7 +384,7 @@ def header(q, summary):
         f"{n_boxes} boxes on 4 CAERO1 (centre body, inboard, outboard wing, winglet),",
         "8 control surfaces ELEV INBD1 INBD2 OUTBD1-4 RUDDER on the aft 25 % chord.",
         f"Trim: M {MACH}, {ALTITUDE_FT:.0f} ft ISA, q = {q} psi, 2.5 g pull-up, ANGLEA and",
-        "ELEV free, OUTBD2-4 fixed at 15 deg, the others at 0.",
+        "ELEV free, OUTBD1-4 fixed at 30 deg, the others at 0.",
     ]
     return "".join(f"$ {line}\n" for line in lines)
 

@@ -5,16 +5,20 @@ half model in lbf-in-s built for mdao_trim, not the paper's (non-public) model. 
 
 - the committed deck is exactly what the script writes;
 - planform, boxes, splines, the 8 control surfaces and their hinge lines;
-- the 2.5 g trim (ANGLEA and ELEV free): lift = load factor x weight, alpha in [-3, 10] deg,
-  |ELEV| < 30 deg; restrained divergence far above the trim q;
+- the 2.5 g trim (ANGLEA and ELEV free, OUTBD1-4 fixed at 30 deg): lift = load factor x
+  weight, alpha in [-3, 10] deg, |ELEV| < 30 deg; restrained divergence far above the trim q;
+- the c.g. far aft of the neutral point (the model is calibrated so that its 2.5 g pull-up,
+  like the paper's, needs the whole outboard flap authority): static margin about -20 % MAC
+  rigid and -23 % elastic, so the trim needs nose-down (trailing-edge-down) control aft;
 - the qualitative physics of the paper's BWB (Section VII.A): every surface's own
   hinge-moment coefficient derivative C_H,delta is negative (a trailing-edge-down rotation
   loads the surface up, a trailing-edge-up moment about the hinge y axis); the outboard flaps
   have the largest |C_H,delta| per degree of the trailing-edge surfaces (elevator, inboard
   1-2, outboard 1-4), because the coefficient is per flap area and chord (in lb-in the
   elevator's derivative is the largest: its flap area is four times an outboard flap's); the
-  undeflected wing flaps carry negative (trailing-edge-up) hinge moments at the trim, as the
-  outboard flaps of the paper's Table 3; and the wing-root bending moment (Eq 6) is positive.
+  deflected outboard flaps carry negative (trailing-edge-up) hinge moments at the trim, as the
+  outboard flaps of the paper's Table 3, and the air pushes the trimmed elevator back; and the
+  wing-root bending moment (Eq 6) is positive.
 """
 
 import importlib.util
@@ -33,7 +37,7 @@ SCRIPT = Path(__file__).resolve().parents[1] / "run_scripts" / "make_bwb_deck.py
 SURFACES = ("ELEV", "INBD1", "INBD2", "OUTBD1", "OUTBD2", "OUTBD3", "OUTBD4", "RUDDER")
 TRAILING_EDGE = SURFACES[:-1]
 OUTBOARD = ("OUTBD1", "OUTBD2", "OUTBD3", "OUTBD4")
-HALF_WEIGHT = 100_000.0  # lbf, half of the 200,000 lbf aircraft
+HALF_WEIGHT = 180_000.0  # lbf, half of the 360,000 lbf aircraft
 LOAD_FACTOR = 2.5
 
 
@@ -143,14 +147,26 @@ def test_weight_and_lift_balance_at_the_trim(case):
 def test_trim_at_2p5_g(trim):
     assert trim["URDD3"]["value"] == 2.5 and trim["PITCH"]["value"] == 0.0
     assert [k for k, v in trim.items() if v["status"] == "FREE"] == ["ELEV", "ANGLEA"]
-    # the deck's TRIM holds OUTBD2-4 at 15 deg (trailing edge down), the others at 0
-    expected = {name: 0.0 for name in SURFACES[1:]} | dict.fromkeys(OUTBOARD[1:], np.radians(15))
+    # the deck's TRIM holds OUTBD1-4 at 30 deg (trailing edge down), the others at 0
+    expected = {name: 0.0 for name in SURFACES[1:]} | dict.fromkeys(OUTBOARD, np.radians(30))
     assert all(trim[name]["value"] == pytest.approx(expected[name]) for name in SURFACES[1:])
     alpha, elevator = np.degrees(trim["ANGLEA"]["value"]), np.degrees(trim["ELEV"]["value"])
     assert -3.0 <= alpha <= 10.0
     assert abs(elevator) < 30.0
-    # nose-up control: the elevator trails edge up in the pull-up
-    assert elevator < 0.0
+    # nose-down control: with the c.g. behind the neutral point, the outboard flaps at 30 deg
+    # do not quite balance the lift's nose-up moment and the elevator (aft of the c.g.) adds
+    # trailing edge down
+    assert elevator > 0.0
+
+
+def test_cg_is_far_behind_the_neutral_point(case):
+    derivatives = case.stability_derivatives()["ANGLEA"]
+    margin = {
+        key: -derivatives["CMY"][key] / derivatives["CZ"][key]
+        for key in ("rigid_splined", "elastic_restrained")
+    }
+    assert -0.21 < margin["rigid_splined"] < -0.18
+    assert margin["elastic_restrained"] < margin["rigid_splined"]  # the wing bends and washes out
 
 
 def test_divergence_is_far_above_the_manoeuvre_q(case, results):
@@ -171,8 +187,9 @@ def test_hinge_moment_derivatives_of_the_paper_bwb(results):
 def test_trimmed_hinge_moments_of_the_deflected_flaps_are_trailing_edge_up(results):
     moments = {c["label"]: c["hinge_moment"] for c in results["control_surface_results"]}
     assert all(moments[name] < 0.0 for name in OUTBOARD)
-    # the elevator, deflected trailing edge up, is pushed down by the air
-    assert moments["ELEV"] > 0.0
+    # the air pushes the trimmed elevator back (trailing edge down: a trailing-edge-up moment)
+    elevator = next(v["value"] for v in results["trim_variables"] if v["label"] == "ELEV")
+    assert moments["ELEV"] * elevator < 0.0
 
 
 def test_wing_root_bending_moment_is_positive(case, results):

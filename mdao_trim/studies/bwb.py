@@ -43,18 +43,28 @@ def _schedule(flap_deg, cl_max):
 
 
 def control_power(cf=None):
-    """Table 2 / 4: min sum |HM| with |delta| <= 37.42 deg (Case I) and 30 deg (Case II)."""
+    """Table 2 / 4: min sum |HM| with |delta| <= 37.42 deg (Case I) and 30 deg (Case II).
+
+    No stall and no hinge-moment limit, as the paper (Section VII.A.2): "There are no maximum
+    hinge moment and stall lift constraints for this optimization problem"; the bounds are
+    those on the rotations (the elevator's included) and on alpha (-3 to 10 deg).
+    """
     return [
-        min_abs_hinge_moments(_schedule(37.42, 1.5), "Table 4 min HM, Case I: |delta| <= 37.42"),
-        min_abs_hinge_moments(_schedule(30.0, 1.5), "Table 4 min HM, Case II: |delta| <= 30"),
+        min_abs_hinge_moments(_schedule(37.42, None), "Table 4 min HM, Case I: |delta| <= 37.42"),
+        min_abs_hinge_moments(_schedule(30.0, None), "Table 4 min HM, Case II: |delta| <= 30"),
     ]
 
 
 def wrbm(cf=None):
-    """Table 4: min WRBM with |delta| <= 30 deg and stall c_l,max 1.5 (Case I) or 0.5 (II)."""
+    """Table 4: min WRBM with |delta| <= 30 deg and stall c_l,max 1.5 (Case I) or 0.8 (II).
+
+    The paper's Case II has c_l,max 0.5; here that is infeasible: the 2.5 g lift of this
+    model's wing loading (~102 lbf/ft^2 at q = 367 lbf/ft^2) is a mean wing c_l of 0.69, and
+    no schedule keeps every strip below 0.74. Case II takes 0.8, a round limit that binds.
+    """
     return [
         min_wrbm(_schedule(30.0, 1.5), "Table 4 min WRBM, Case I: c_l,max 1.5"),
-        min_wrbm(_schedule(30.0, 0.5), "Table 4 min WRBM, Case II: c_l,max 0.5"),
+        min_wrbm(_schedule(30.0, 0.8), "Table 4 min WRBM, Case II: c_l,max 0.8"),
     ]
 
 

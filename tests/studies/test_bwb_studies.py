@@ -1,5 +1,5 @@
 """The paper's BWB studies on the representative BWB: the qualitative results of Tables 2 and
-4 and Fig 7 (the numbers belong to our model, not the paper's)."""
+4 and Figs 6 and 7 (the numbers belong to our model, not the paper's)."""
 
 import numpy as np
 import pytest
@@ -7,6 +7,8 @@ import pytest
 from mdao_trim.studies import bwb, run_study
 
 pytestmark = pytest.mark.verification
+
+OUTBOARD = ("OUTBD1", "OUTBD2", "OUTBD3", "OUTBD4")
 
 
 def _spanwise_centroid(result):
@@ -25,30 +27,46 @@ def test_linear_model_trim_equals_the_sol144_trim():
         assert trim[name] == pytest.approx(sol144[name], rel=1e-9)
 
 
-def test_min_control_power_saturates_the_outboard_flap():
-    """Table 2 / 4: at minimum sum |HM| the outboard flaps take the pitch control and the
-    outermost one runs to its bound (37.42 deg in Case I, 30 deg in Case II); the elevator,
-    trimmed, carries almost no hinge moment."""
+def test_min_control_power_saturates_all_four_outboard_flaps():
+    """Tables 2 / 4: at minimum sum |HM| (no stall and no HM limit) all four outboard flaps
+    run to their upper bound. The paper's Table 2 (present results; ANN+GA and
+    derivatives+GA also put the outboard flaps at or near 37.42): AoA 8.37, elevator 2.23,
+    INBD1 -9.12, INBD2 -19.81, OUTBD1-4 37.42, rudder 17.82 deg, sum |HM| 2.13e6 lb-in; its
+    Case II (Table 4, |delta| <= 30): OUTBD1-4 at 30.00, INBD1 -11.20, INBD2 -13.17.
+
+    Here Case I puts both inboard flaps trailing edge up, as the paper; in Case II INBD1 is up
+    but INBD2 goes to +30 (down), unlike the paper's. The trimmed elevator and the rudder
+    carry almost no hinge moment (the L1 optimum nulls them)."""
     case_i, case_ii = bwb.control_power()
     names = case_i.flap_names
     for case, bound in ((case_i, 37.42), (case_ii, 30.0)):
         flaps = dict(zip(names, case.flaps_deg, strict=True))
-        assert flaps["OUTBD4"] == pytest.approx(bound)
-        assert "X[OUTBD4] upper" in case.active_constraints
-        assert max(flaps, key=lambda n: abs(flaps[n])) == "OUTBD4"
+        for name in OUTBOARD:
+            assert flaps[name] == pytest.approx(bound)
+            assert f"X[{name}] upper" in case.active_constraints
+        assert -3.0 <= case.alpha_deg <= 10.0
         hm = dict(zip(bwb.manoeuvre().model.control_names, case.hinge_moments, strict=True))
         assert abs(hm["ELEV"]) < 1e-3 * case.sum_abs_HM
+        assert abs(hm["RUDDER"]) < 1e-3 * case.sum_abs_HM
+    flaps_i = dict(zip(names, case_i.flaps_deg, strict=True))
+    assert flaps_i["INBD1"] < 0.0 and flaps_i["INBD2"] < 0.0
+    assert dict(zip(names, case_ii.flaps_deg, strict=True))["INBD1"] < 0.0
+    # the tighter bound costs control power
+    assert case_ii.sum_abs_HM > case_i.sum_abs_HM
 
 
 def test_min_wrbm_moves_the_lift_inboard():
-    """Table 4, Fig 6: minimum WRBM moves the lift inboard, and a lower stall limit (Case II,
-    c_l,max 0.5) leaves a larger minimum WRBM than Case I (1.5)."""
-    control = bwb.control_power()[1]
+    """Table 4, Fig 6: both minimum-WRBM schedules carry the lift further inboard than both
+    minimum-control-power ones, and a lower stall limit (Case II) leaves a larger minimum
+    WRBM than Case I (c_l,max 1.5). The two objectives conflict: the paper's minimum-WRBM
+    schedule costs 4.1 times the minimum control power (8.65e6 vs 2.13e6 lb-in)."""
+    controls = bwb.control_power()
     case_i, case_ii = bwb.wrbm()
-    assert _spanwise_centroid(case_i) < 0.5 * _spanwise_centroid(control)
-    assert _spanwise_centroid(case_ii) < _spanwise_centroid(control)
-    assert case_i.WRBM < case_ii.WRBM < control.WRBM
-    assert case_i.sum_abs_HM > 10 * control.sum_abs_HM  # the two objectives conflict
+    least_inboard = min(_spanwise_centroid(c) for c in controls)
+    assert _spanwise_centroid(case_i) < _spanwise_centroid(case_ii) < 0.65 * least_inboard
+    assert case_i.WRBM < case_ii.WRBM < min(c.WRBM for c in controls)
+    assert any(c.startswith("c_l[") for c in case_ii.active_constraints)  # the limit binds
+    assert case_i.sum_abs_HM > 4 * max(c.sum_abs_HM for c in controls)
 
 
 def test_pareto_front_trades_control_power_for_wrbm():
