@@ -27,11 +27,12 @@ _RIGID_INPUTS = {
 SIZING = ("EA", "EI1", "EI2", "GJ")
 
 
-def trim_inputs(system, free, fixed_names=None, twist=True):
+def trim_inputs(system, free, fixed_names=None, twist=True, twist_modes=None):
     """Inputs of the fixed trim variables: list of (name, columns, units, desc).
 
-    Columns index the extended trim vector ``[x (n_x); twist (n_strips)]`` of `trim_columns`.
-    ``fixed_names`` defaults to every variable that is not free; others are held at zero.
+    Columns index the extended trim vector ``[x (n_x); twist]`` of `trim_columns`, with one
+    twist entry per strip, or per column of ``twist_modes``. ``fixed_names`` defaults to every
+    variable that is not free; others are held at zero.
     """
     names, kinds = system.names, system.kinds
     fixed = [n for n in names if n not in free] if fixed_names is None else list(fixed_names)
@@ -45,8 +46,12 @@ def trim_inputs(system, free, fixed_names=None, twist=True):
             name, units = _RIGID_INPUTS.get(kind, (kind.lower(), None))
             spec.append((name, [names.index(n)], units, f"trim variable {n}"))
     if twist:
-        n_x, n_s = len(names), system.lattice.model.n_strips
-        spec.append(("twist", list(range(n_x, n_x + n_s)), "rad", "strip twist, nose up"))
+        n_x = len(names)
+        if twist_modes is None:
+            n_t, desc = system.lattice.model.n_strips, "strip twist, nose up"
+        else:
+            n_t, desc = np.shape(twist_modes)[1], "amplitudes of the twist modes, nose up"
+        spec.append(("twist", list(range(n_x, n_x + n_t)), "rad", desc))
     return spec
 
 
@@ -56,6 +61,18 @@ def declare_trim_options(options):
     options.declare("free", types=list)
     options.declare("fixed_names", default=None, allow_none=True)
     options.declare("twist", default=True, types=bool)
+    options.declare(
+        "twist_modes",
+        default=None,
+        allow_none=True,
+        recordable=False,
+        desc="(n_strips, m) strip twist per unit of each twist entry; default one per strip",
+    )
+
+
+def twist_options(options):
+    """``twist`` and ``twist_modes`` of a component's options, as keyword arguments."""
+    return {"twist": options["twist"], "twist_modes": options["twist_modes"]}
 
 
 def add_fixed_inputs(component, spec):
@@ -70,11 +87,19 @@ def free_units(system, free):
     return None if accelerations.any() else "rad"
 
 
-def trim_columns(system, twist=True):
-    """(G_x, Q_ax, acceleration) with the twist columns appended when ``twist``."""
+def trim_columns(system, twist=True, twist_modes=None):
+    """(G_x, Q_ax, acceleration) with the twist columns appended when ``twist``.
+
+    Per strip (the system's shared columns) or, with ``twist_modes``, one column per mode: a
+    twist law of a few modes costs a few right-hand sides instead of one per strip.
+    """
     if not twist:
         return system.G_x, system.Q_ax, system.acceleration
-    g_twist, q_twist, acceleration, _ = system.columns(system.lattice.twist_incidence.toarray())
+    if twist_modes is None:
+        g_twist, q_twist, acceleration, _ = system.twist_columns
+    else:
+        incidence = system.lattice.twist_incidence @ np.asarray(twist_modes, dtype=float)
+        g_twist, q_twist, acceleration, _ = system.columns(incidence)
     return (
         np.hstack([system.G_x, g_twist]),
         np.hstack([system.Q_ax, q_twist]),
@@ -97,7 +122,10 @@ class AeroelasticTrim(om.ImplicitComponent):
     fixed_names : list of str, optional
         Fixed trim variables that are inputs (see `trim_inputs`); default all the others.
     twist : bool
-        Add the ``twist`` input (strip twist [rad]).
+        Add the ``twist`` input [rad].
+    twist_modes : ndarray (n_strips, m), optional
+        Strip twist per unit of each ``twist`` entry (e.g. the Eq 51 law as one column);
+        default: ``twist`` is the twist of every strip.
 
     Inputs: the fixed trim variables (`trim_inputs`), ``dynamic_pressure`` [force/length**2],
     ``EA`` [force], ``EI1``, ``EI2``, ``GJ`` [force*length**2] of every bar (``fe.bar_ids``).
@@ -112,8 +140,9 @@ class AeroelasticTrim(om.ImplicitComponent):
             raise ValueError(f"{len(free)} FREE trim variables for {system.r.size} SUPORT DOF")
         units = system.lattice.model.units
         fe, l, d = system.fe, system.l, system.D_a
-        self._spec = trim_inputs(system, free, self.options["fixed_names"], self.options["twist"])
-        _, q_ax, acc = trim_columns(system, self.options["twist"])
+        twist = twist_options(self.options)
+        self._spec = trim_inputs(system, free, self.options["fixed_names"], **twist)
+        _, q_ax, acc = trim_columns(system, **twist)
         self._free = [system.names.index(n) for n in free]
         self._n_x, self._n_l = q_ax.shape[1], l.size
         # R = [K_ll u; 0] + q (U1 u + X1 x) + X0 x
@@ -154,6 +183,7 @@ class AeroelasticTrim(om.ImplicitComponent):
             # pairs, and without this (zero) block it drops trim_free from sizing derivatives.
             self.declare_partials("trim_free", name, rows=[0], cols=[0])
         self._system = system
+        self._factor_key = None
 
     def _sizing(self, inputs):
         return np.column_stack([inputs[name] for name in SIZING])
@@ -169,7 +199,7 @@ class AeroelasticTrim(om.ImplicitComponent):
 
     def _k_ll(self, inputs):
         l = self._system.l
-        return self._system.fe.stiffness_aa(self._sizing(inputs))[l][:, l].toarray()
+        return self._system.fe.stiffness_aa(self._sizing(inputs)).toarray()[np.ix_(l, l)]
 
     def _state_jacobian(self, inputs):
         """d R / d [u_l, x_f], dense."""
@@ -185,17 +215,25 @@ class AeroelasticTrim(om.ImplicitComponent):
         r[: self._n_l] += self._k_ll(inputs) @ u
         residuals["u_l"], residuals["trim_free"] = r[: self._n_l], r[self._n_l :]
 
+    def _factor(self, inputs):
+        """State Jacobian and its LU, kept while q and the sizing do not change (the solve and
+        the linearization of one point share them)."""
+        key = (inputs["dynamic_pressure"].tobytes(), self._sizing(inputs).tobytes())
+        if key != self._factor_key:
+            jac = self._state_jacobian(inputs)
+            self._jac, self._lu, self._factor_key = jac, sla.lu_factor(jac), key
+        return self._jac
+
     def solve_nonlinear(self, inputs, outputs):
         outputs["trim_free"] = 0.0  # x then holds the fixed values only
         q, x = inputs["dynamic_pressure"][0], self._x(inputs, outputs)
-        self._lu = sla.lu_factor(self._state_jacobian(inputs))
+        self._factor(inputs)
         states = sla.lu_solve(self._lu, -(q * self._x1 + self._x0) @ x)
         outputs["u_l"], outputs["trim_free"] = states[: self._n_l], states[self._n_l :]
 
     def linearize(self, inputs, outputs, partials):
         n_l, q, system = self._n_l, inputs["dynamic_pressure"][0], self._system
-        jac = self._state_jacobian(inputs)
-        self._lu = sla.lu_factor(jac)
+        jac = self._factor(inputs)
         x = self._x(inputs, outputs)
         d_q = self._u1 @ outputs["u_l"] + self._x1 @ x
         d_x = q * self._x1 + self._x0

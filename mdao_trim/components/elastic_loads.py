@@ -9,6 +9,7 @@ from mdao_trim.components.aeroelastic_trim import (
     free_units,
     trim_columns,
     trim_inputs,
+    twist_options,
 )
 
 
@@ -25,6 +26,7 @@ class ElasticStrength(om.ExplicitComponent):
     free : list of str
     fixed_names : list of str, optional
     twist : bool
+    twist_modes : ndarray (n_strips, m), optional
     """
 
     def initialize(self):
@@ -32,10 +34,10 @@ class ElasticStrength(om.ExplicitComponent):
 
     def setup(self):
         system, free = self.options["system"], self.options["free"]
-        twist = self.options["twist"]
+        twist = twist_options(self.options)
         model = system.lattice.model
-        self._spec = trim_inputs(system, free, self.options["fixed_names"], twist)
-        g_x = trim_columns(system, twist)[0]
+        self._spec = trim_inputs(system, free, self.options["fixed_names"], **twist)
+        g_x = trim_columns(system, **twist)[0]
         self._free = [system.names.index(n) for n in free]
         self._g_u = system.G_u[:, system.l]
         self._g_x = g_x

@@ -1,37 +1,9 @@
-"""Flight-condition performance outputs: twist law, profile drag, WRBM (Eq 6, 24, 36-43, 51)."""
+"""Flight-condition performance outputs: profile drag and WRBM (Eq 6, 24, 36-43)."""
 
 import numpy as np
 import openmdao.api as om
 
 from mdao_trim.physics import vlm
-
-
-class TwistLaw(om.ExplicitComponent):
-    """Strip twist from the tip twist gamma0 (Eq 51 with c / c_root = 1).
-
-    ``twist_j = gamma0 (1 - sqrt(1 - (2 y_j / b)^2))`` on the ``strips`` (the wing), zero
-    elsewhere; y at each strip's mid-span, b the reference span (full span).
-    """
-
-    def initialize(self):
-        self.options.declare("model", recordable=False)
-        self.options.declare("strips", desc="indices of the twisted strips")
-
-    def setup(self):
-        model = self.options["model"]
-        strips = np.asarray(self.options["strips"], dtype=int)
-        y = model.strip_le[strips, 1]
-        eta = np.clip(2.0 * y / model.reference.span, -1.0, 1.0)
-        self._law = np.zeros(model.n_strips)
-        self._law[strips] = 1.0 - np.sqrt(1.0 - eta**2)
-        self.add_input("gamma0", val=0.0, units="rad", desc="tip twist, nose up positive")
-        self.add_output("twist", shape=model.n_strips, units="rad", desc="strip twist")
-        self.declare_partials(
-            "twist", "gamma0", rows=strips, cols=np.zeros(strips.size, int), val=self._law[strips]
-        )
-
-    def compute(self, inputs, outputs):
-        outputs["twist"] = self._law * inputs["gamma0"][0]
 
 
 class ProfileDrag(om.ExplicitComponent):

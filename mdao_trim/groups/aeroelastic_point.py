@@ -12,7 +12,7 @@ class AeroelasticPoint(om.Group):
 
     Promoted inputs (defaults: the deck's values): the fixed trim variables
     (``flap_rotations`` [rad] of the fixed controls in trim order, ``pitch_rate``,
-    ``load_factor`` for URDD3, see `trim_inputs`), ``twist`` [rad] per strip,
+    ``load_factor`` for URDD3, see `trim_inputs`), ``twist`` [rad] per strip or per twist mode,
     ``dynamic_pressure`` [force/length**2] and the bar sizing ``EA`` [force], ``EI1``,
     ``EI2``, ``GJ`` [force*length**2] (rows of ``fe.bar_ids``).
     Promoted outputs: ``trim_free`` (the FREE variables, ``case.trim_case.free_names``, e.g.
@@ -23,18 +23,22 @@ class AeroelasticPoint(om.Group):
     -------
     case : Sol144Case
     twist : bool
-        Add the strip twist input.
+        Add the twist input.
+    twist_modes : ndarray (n_strips, m), optional
+        Strip twist per unit of each ``twist`` entry; default one entry per strip.
     """
 
     def initialize(self):
         self.options.declare("case", recordable=False)
         self.options.declare("twist", default=True, types=bool)
+        self.options.declare("twist_modes", default=None, allow_none=True, recordable=False)
 
     def setup(self):
-        case, twist = self.options["case"], self.options["twist"]
+        case = self.options["case"]
         system, free = case.system, case.trim_case.free_names
         lattice = system.lattice
-        kwargs = dict(system=system, free=free, twist=twist)
+        twist = {name: self.options[name] for name in ("twist", "twist_modes")}
+        kwargs = dict(system=system, free=free, **twist)
         self.add_subsystem("trim", AeroelasticTrim(**kwargs), promotes=["*"])
         self.add_subsystem("strengths", ElasticStrength(**kwargs), promotes=["*"])
         self.add_subsystem("strip_loads", StripLoads(lattice=lattice), promotes=["*"])
@@ -42,7 +46,7 @@ class AeroelasticPoint(om.Group):
         self.add_subsystem("hinge_moments", HingeMoments(lattice=lattice), promotes=["*"])
         # the deck's flight condition as defaults; shared inputs need one default
         fixed = case.trim_case.fixed_values
-        for name, cols, units, _ in trim_inputs(system, free, twist=twist):
+        for name, cols, units, _ in trim_inputs(system, free, **twist):
             values = [
                 fixed.get(system.names[j], 0.0) if j < len(system.names) else 0.0 for j in cols
             ]

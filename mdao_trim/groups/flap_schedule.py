@@ -9,8 +9,9 @@ the LP/QP fast path of ``mdao_trim.optimize`` uses the same kernels.
 import openmdao.api as om
 
 from mdao_trim.components.induced_drag import InducedDrag
-from mdao_trim.components.performance import ProfileDrag, RootBendingMoment, TwistLaw
+from mdao_trim.components.performance import ProfileDrag, RootBendingMoment
 from mdao_trim.groups.aeroelastic_point import AeroelasticPoint
+from mdao_trim.physics import vlm
 
 
 class FlapSchedulePoint(om.Group):
@@ -42,8 +43,10 @@ class FlapSchedulePoint(om.Group):
     def setup(self):
         case = self.options["case"]
         model, strips = case.lattice.model, self.options["wing_strips"]
-        self.add_subsystem("twist_law", TwistLaw(model=model, strips=strips), promotes=["*"])
-        self.add_subsystem("aeroelastic", AeroelasticPoint(case=case, twist=True), promotes=["*"])
+        # the Eq 51 law is one twist mode of amplitude gamma0: one right-hand side, not n_strips
+        law = vlm.twist_law(model, strips)[:, None]
+        point = AeroelasticPoint(case=case, twist=True, twist_modes=law)
+        self.add_subsystem("aeroelastic", point, promotes=[("twist", "gamma0"), "*"])
         drag = InducedDrag(model=model, trefftz_geometry=self.options["trefftz_geometry"])
         self.add_subsystem("induced_drag", drag, promotes=["*"])
         profile = ProfileDrag(

@@ -50,13 +50,6 @@ class Quadratic:
         )
 
 
-def twist_law(model, strips):
-    """Eq 51 per strip with c / c_root = 1: 1 - sqrt(1 - (2 y / b)^2) at each strip mid-span."""
-    y = model.strip_le[strips, 1]
-    eta = np.clip(2.0 * y / model.reference.span, -1.0, 1.0)
-    return 1.0 - np.sqrt(1.0 - eta**2)
-
-
 class LinearPerformanceModel:
     """Linear / quadratic performance model of a ``Sol144Case`` at one flight condition.
 
@@ -122,9 +115,7 @@ class LinearPerformanceModel:
         else:
             strengths = sweep.strengths(self.q)
         if twist:
-            law = np.zeros(self.model.n_strips)
-            law[self.wing_strips] = twist_law(self.model, self.wing_strips)
-            pattern = self.lattice.twist_incidence @ law
+            pattern = self.lattice.twist_incidence @ vlm.twist_law(self.model, self.wing_strips)
             twist_strengths = system.derivative_strengths(derivatives, self.q, pattern[:, None])
             strengths = np.hstack([strengths, twist_strengths])
             self.design_names.append("TWIST")

@@ -75,12 +75,14 @@ class StaticAeroelastic:
             else:
                 raise ValueError(f"trim variable {name}: kind {kind} is not supported in SOL 144")
         load = 2.0 * model.width[:, None]
-        self.G_x = lattice.solve(np.column_stack(columns))  # rigid strengths per trim variable
-        # strengths per a-set displacement; only DOF that tilt a box need a solve (27 of 86
-        # on Goland: the beam and arm T3 and twist, not the in-plane and fuselage DOF)
+        # rigid strengths per trim variable (G_x) and per a-set displacement (G_u) in one
+        # multi-column solve; only DOF that tilt a box need one (27 of 86 on Goland: the beam
+        # and arm T3 and twist, not the in-plane and fuselage DOF)
         tilting = np.flatnonzero(np.any(coupling.pitch, axis=0))
+        strengths = lattice.solve(np.column_stack([*columns, coupling.pitch[:, tilting]]))
+        self.G_x = strengths[:, : len(columns)]
         self.G_u = np.zeros((model.n_boxes, coupling.pitch.shape[1]))
-        self.G_u[:, tilting] = lattice.solve(coupling.pitch[:, tilting])
+        self.G_u[:, tilting] = strengths[:, len(columns) :]
         self.Q_ax = coupling.force @ (load * self.G_x)
         self.Q_aa = coupling.force @ (load * self.G_u)
         self.M = fe.M_aa.toarray()
@@ -157,6 +159,11 @@ class StaticAeroelastic:
             np.zeros((self.r.size, m)),
             np.zeros(m, bool),
         )
+
+    @cached_property
+    def twist_columns(self):
+        """`columns` of a unit twist of each strip: computed once, shared by every component."""
+        return self.columns(self.lattice.twist_incidence.toarray())
 
     def rigid(self, incidence=None):
         """Vortex strengths per unit trim variable of the rigid aircraft, (n_boxes, n_x)."""

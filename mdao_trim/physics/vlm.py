@@ -209,6 +209,19 @@ def twist_incidence(model):
     return sp.csr_matrix((np.ones(n), (np.arange(n), model.box_strip)), (n, model.n_strips))
 
 
+def twist_law(model, strips):
+    """Eq 51 twist shape, (n_strips,): 1 - sqrt(1 - (2 y / b)^2) on ``strips``, zero elsewhere.
+
+    c / c_root = 1 as printed; y at each strip's mid-span, b the reference (full) span; per
+    unit tip twist gamma0, nose up.
+    """
+    strips = np.asarray(strips, dtype=int)
+    eta = np.clip(2.0 * model.strip_le[strips, 1] / model.reference.span, -1.0, 1.0)
+    law = np.zeros(model.n_strips)
+    law[strips] = 1.0 - np.sqrt(1.0 - eta**2)
+    return law
+
+
 def box_load_factors(model):
     """Box normal force per dynamic pressure per unit G: ``2 * width`` [length], shape (n,)."""
     return 2.0 * model.width

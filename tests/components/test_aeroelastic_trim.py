@@ -88,6 +88,45 @@ def test_strengths_are_the_kernels(case):
     assert np.abs(problem["G"] - expected).max() <= 1e-12 * np.abs(expected).max()
 
 
+def _twist_modes(case):
+    """Two twist modes: linear and quadratic in the strip index."""
+    eta = np.linspace(0.0, 1.0, case.lattice.model.n_strips)
+    return np.column_stack([eta, eta**2])
+
+
+def test_twist_mode_partials(case):
+    values = _fixed_inputs(case)
+    values["twist"] = [0.01, -0.02]
+    free, modes = case.trim_case.free_names, _twist_modes(case)
+    component = AeroelasticTrim(system=case.system, free=free, twist_modes=modes)
+    assert _max_relative_error(component, values) < 1e-10
+    del values["dynamic_pressure"]
+    x, u = case.trimmed
+    values["u_l"], values["trim_free"] = (
+        u[case.system.l],
+        x[[case.system.names.index(n) for n in free]],
+    )
+    component = ElasticStrength(system=case.system, free=free, twist_modes=modes)
+    assert _max_relative_error(component, values) < 1e-10
+
+
+def test_twist_modes_equal_the_strip_twist_they_make(case):
+    """Mode amplitudes a give the trim of the strip twist ``modes @ a`` (the map is linear)."""
+    modes, amplitudes = _twist_modes(case), np.array([0.01, -0.02])
+    results = []
+    for kwargs, twist in (({"twist_modes": modes}, amplitudes), ({}, modes @ amplitudes)):
+        problem = om.Problem(reports=False)
+        trim = AeroelasticTrim(system=case.system, free=case.trim_case.free_names, **kwargs)
+        problem.model.add_subsystem("c", trim, promotes=["*"])
+        problem.setup()
+        values = _fixed_inputs(case) | {"twist": twist}
+        for name, value in values.items():
+            problem.set_val(name, value)
+        problem.run_model()
+        results.append(np.r_[problem["u_l"], problem["trim_free"]])
+    np.testing.assert_allclose(results[0], results[1], rtol=1e-12, atol=1e-14)
+
+
 def test_free_count_must_match_suport(case):
     problem = om.Problem(reports=False)
     problem.model.add_subsystem("c", AeroelasticTrim(system=case.system, free=["ANGLEA"]))

@@ -3,29 +3,9 @@
 import numpy as np
 import pytest
 
-from mdao_trim.components.performance import ProfileDrag, RootBendingMoment, TwistLaw
+from mdao_trim.components.performance import ProfileDrag, RootBendingMoment
 from mdao_trim.physics import vlm
 from tests.components.helpers import assert_partials, small_lattice
-
-
-def test_twist_law_partials_and_values():
-    lattice = small_lattice()
-    model = lattice.model
-    strips = np.arange(6)
-    assert_partials(TwistLaw(model=model, strips=strips), {"gamma0": 1})
-    # Eq 51: zero at the root, gamma0 (1 - sqrt(1 - (2y/b)^2)) outboard
-    comp = TwistLaw(model=model, strips=strips)
-    import openmdao.api as om
-
-    p = om.Problem()
-    p.model.add_subsystem("t", comp, promotes=["*"])
-    p.setup()
-    p.set_val("gamma0", 0.05)
-    p.run_model()
-    y = model.strip_le[strips, 1]
-    expected = 0.05 * (1 - np.sqrt(1 - (2 * y / model.reference.span) ** 2))
-    np.testing.assert_allclose(p.get_val("twist")[strips], expected, rtol=1e-14)
-    assert not np.any(p.get_val("twist")[6:])
 
 
 def test_profile_drag_partials():

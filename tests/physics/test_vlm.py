@@ -109,3 +109,14 @@ def test_box_set_moment_about_a_shifted_axis():
     force = np.zeros(model.n_boxes)
     force[boxes] = vlm.box_load_factors(model)[boxes]
     np.testing.assert_allclose(m1 - m0, 0.7 * force, atol=1e-14)
+
+
+def test_twist_law_is_eq_51():
+    """Eq 51 with c / c_root = 1: 1 - sqrt(1 - (2 y / b)^2) at the strip mid-spans, else 0."""
+    panel, ref = _rect_wing(span=10.0, n_span=8)
+    model = AeroModel([panel], (), ref)
+    strips = np.arange(6)
+    law = vlm.twist_law(model, strips)
+    y = model.strip_le[strips, 1]
+    np.testing.assert_allclose(law[strips], 1 - np.sqrt(1 - (2 * y / ref.span) ** 2), rtol=1e-14)
+    assert law[0] < law[5] and not np.any(law[6:])
