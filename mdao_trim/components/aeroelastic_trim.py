@@ -95,11 +95,7 @@ def trim_columns(system, twist=True, twist_modes=None):
     """
     if not twist:
         return system.G_x, system.Q_ax, system.acceleration
-    if twist_modes is None:
-        g_twist, q_twist, acceleration, _ = system.twist_columns
-    else:
-        incidence = system.lattice.twist_incidence @ np.asarray(twist_modes, dtype=float)
-        g_twist, q_twist, acceleration, _ = system.columns(incidence)
+    g_twist, q_twist, acceleration, _ = system.twist_columns(twist_modes)
     return (
         np.hstack([system.G_x, g_twist]),
         np.hstack([system.Q_ax, q_twist]),
@@ -163,9 +159,8 @@ class AeroelasticTrim(om.ImplicitComponent):
         for k, name in enumerate(SIZING):
             unit = units.force if k == 0 else f"{units.force}*{units.length}**2"
             self.add_input(name, fe.sizing[:, k], units=unit, desc=f"{name} of each bar")
-        for of in ("u_l", "trim_free"):
-            for wrt in ["u_l", "trim_free", "dynamic_pressure"] + [s[0] for s in self._spec]:
-                self.declare_partials(of, wrt)
+        wrt = ["u_l", "trim_free", "dynamic_pressure"] + [s[0] for s in self._spec]
+        self.declare_partials(["u_l", "trim_free"], wrt)
         # d(K u)/d sizing: l rows of the fixed a-set pattern, split by sizing kind
         rows, cols = fe.sizing_jacobian_pattern()
         keep = np.isin(rows, l)

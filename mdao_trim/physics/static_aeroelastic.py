@@ -100,6 +100,7 @@ class StaticAeroelastic:
         self.mass, self.x_cg = mass_properties
         self.aunits = aunits
         self.is_acceleration = np.array([k in _ACCELERATIONS for k in self.kinds])
+        self._twist_columns = {}
 
     @cached_property
     def D_a(self):
@@ -160,10 +161,18 @@ class StaticAeroelastic:
             np.zeros(m, bool),
         )
 
-    @cached_property
-    def twist_columns(self):
-        """`columns` of a unit twist of each strip: computed once, shared by every component."""
-        return self.columns(self.lattice.twist_incidence.toarray())
+    def twist_columns(self, modes=None):
+        """`columns` of a unit twist of each strip, or of each twist mode (n_strips, m).
+
+        Kept per modes: the components of a flight condition share one solve.
+        """
+        modes = None if modes is None else np.asarray(modes, dtype=float)
+        key = None if modes is None else (modes.shape, modes.tobytes())
+        if key not in self._twist_columns:
+            twist = self.lattice.twist_incidence
+            incidence = twist.toarray() if modes is None else twist @ modes
+            self._twist_columns[key] = self.columns(incidence)
+        return self._twist_columns[key]
 
     def rigid(self, incidence=None):
         """Vortex strengths per unit trim variable of the rigid aircraft, (n_boxes, n_x)."""
