@@ -9,11 +9,13 @@ multiplies every mass term, as NASTRAN does.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
 COMPONENTS = "123456"
+_COMPONENT_SET = frozenset(COMPONENTS)
 
 
 def parse_components(components: str | int, card: str) -> tuple[int, ...]:
@@ -26,15 +28,15 @@ def parse_components(components: str | int, card: str) -> tuple[int, ...]:
     card : str
         Card name and id for the error message.
     """
-    text = str(components).strip()
-    if not text or any(c not in COMPONENTS for c in text):
+    digits = set(str(components).strip())
+    if not digits or not digits <= _COMPONENT_SET:
         raise ValueError(f"{card}: components {components!r} must be digits 1-6, e.g. '1246'")
-    return tuple(sorted({int(c) for c in text}))
+    return tuple(sorted(map(int, digits)))
 
 
 def _vec3(value, what: str) -> np.ndarray:
     arr = np.asarray(value, dtype=float).reshape(-1)
-    if arr.shape != (3,) or not np.all(np.isfinite(arr)):
+    if arr.shape != (3,) or not np.isfinite(arr).all():
         raise ValueError(f"{what}: needs 3 finite numbers, got {value!r}")
     return arr
 
@@ -94,7 +96,7 @@ class Bar:
         self.wb = _vec3(self.wb, f"{card} offset WB")
         for name in ("A", "I1", "I2", "J", "rho", "nsm"):
             val = float(getattr(self, name))
-            if not np.isfinite(val) or (name != "nsm" and val < 0.0):
+            if not math.isfinite(val) or (name != "nsm" and val < 0.0):
                 raise ValueError(f"{card}: {name} = {val} must be finite and >= 0")
         for name in ("E", "G"):
             if not float(getattr(self, name)) > 0.0:
@@ -118,11 +120,15 @@ class Conm2:
 
     def __post_init__(self):
         self.offset = _vec3(self.offset, f"CONM2 {self.id} offset")
-        self.inertia = np.asarray(self.inertia, dtype=float)
-        if self.inertia.shape != (3, 3) or not np.allclose(self.inertia, self.inertia.T):
-            raise ValueError(f"CONM2 {self.id}: inertia must be a symmetric 3x3 tensor")
-        if not np.isfinite(self.mass) or not np.all(np.isfinite(self.inertia)):
+        inertia = self.inertia = np.asarray(self.inertia, dtype=float)
+        if not math.isfinite(self.mass) or not np.isfinite(inertia).all():
             raise ValueError(f"CONM2 {self.id}: mass and inertia must be finite")
+        # np.allclose(inertia, inertia.T) (its default tolerances) for finite values
+        if (
+            inertia.shape != (3, 3)
+            or not (abs(inertia - inertia.T) <= 1e-8 + 1e-5 * abs(inertia.T)).all()
+        ):
+            raise ValueError(f"CONM2 {self.id}: inertia must be a symmetric 3x3 tensor")
 
 
 @dataclass
@@ -135,7 +141,7 @@ class Cmass2:
     mass: float
 
     def __post_init__(self):
-        if self.component not in range(1, 7) or not np.isfinite(self.mass):
+        if self.component not in range(1, 7) or not math.isfinite(self.mass):
             raise ValueError(f"CMASS2 {self.id}: component must be 1-6 and mass finite")
 
 
@@ -212,8 +218,7 @@ class Structure:
                     f"{card} references grid(s) {missing} that do not exist; "
                     "add the GRID cards or fix the grid ids"
                 )
-        for bar in self.bars:
-            self._check_bar(bar)
+        self._check_bars()
 
     def _grid_references(self):
         for b in self.bars:
@@ -229,22 +234,33 @@ class Structure:
         for s in self.suport:
             yield "SUPORT", (s.grid,)
 
-    def _check_bar(self, bar: Bar):
-        xa = self.xyz(bar.ga) + bar.wa
-        xb = self.xyz(bar.gb) + bar.wb
-        length = np.linalg.norm(xb - xa)
-        scale = max(np.linalg.norm(xa), np.linalg.norm(xb), 1.0)
-        if bar.ga == bar.gb or length <= 1e-12 * scale:
+    def _check_bars(self):
+        """Raise for the first bar of zero length or with v parallel to its axis."""
+        if not self.bars:
+            return
+        ends = np.array([(self.grid_index[b.ga], self.grid_index[b.gb]) for b in self.bars])
+        xyz = np.array([g.xyz for g in self.grids])
+        xa = xyz[ends[:, 0]] + np.array([b.wa for b in self.bars])
+        xb = xyz[ends[:, 1]] + np.array([b.wb for b in self.bars])
+        v = np.array([b.v for b in self.bars])
+        length = np.linalg.norm(xb - xa, axis=1)
+        scale = np.maximum(np.maximum(np.linalg.norm(xa, axis=1), np.linalg.norm(xb, axis=1)), 1.0)
+        zero = (ends[:, 0] == ends[:, 1]) | (length <= 1e-12 * scale)
+        vnorm = np.linalg.norm(v, axis=1)
+        sine = np.linalg.norm(np.cross(xb - xa, v), axis=1)
+        parallel = (vnorm == 0.0) | (sine <= 1e-9 * length * vnorm)
+        if not (zero | parallel).any():
+            return
+        i = int(np.argmax(zero | parallel))
+        if zero[i]:
             raise ValueError(
-                f"CBAR {bar.id}: zero length (ends A and B coincide after "
+                f"CBAR {self.bars[i].id}: zero length (ends A and B coincide after "
                 "offsets); check GA, GB and WA, WB"
             )
-        vnorm = np.linalg.norm(bar.v)
-        if vnorm == 0.0 or np.linalg.norm(np.cross(xb - xa, bar.v)) <= 1e-9 * length * vnorm:
-            raise ValueError(
-                f"CBAR {bar.id}: orientation vector {bar.v} is parallel to the bar "
-                "axis; give X1-X3 or G0 off the bar axis"
-            )
+        raise ValueError(
+            f"CBAR {self.bars[i].id}: orientation vector {self.bars[i].v} is parallel to the "
+            "bar axis; give X1-X3 or G0 off the bar axis"
+        )
 
     def xyz(self, grid_id: int) -> np.ndarray:
         """Position of a grid in basic coordinates (length)."""

@@ -13,7 +13,6 @@ box's panel; beam splines on T3 and the rotations of grids of a planar (x-y) pan
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sp
 
 from mdao_trim.physics import spline as splines
 
@@ -32,7 +31,11 @@ def _panel_frame(panel):
     return panel.le_root, np.array([1.0, 0.0, 0.0]), panel.span_direction, panel.normal
 
 
-def _spline_block(spec, aero, structure, grid_xyz):
+def _spline_block(spec, aero, structure, grid_xyz, t_ga):
+    """Boxes, a-set map of the spline DOF, and plunge, pitch, force^T per spline DOF.
+
+    The spline DOF are the points' normal displacements (IPS) or their T3, R1, R2 (beam).
+    """
     boxes = aero.box_index(spec.box_ids)
     panels = np.unique(aero.box_panel[boxes])
     if panels.size != 1:
@@ -50,12 +53,8 @@ def _spline_block(spec, aero, structure, grid_xyz):
     if spec.kind == "IPS":
         g_w, g_dwdx = splines.ips_matrices(points, centres, point_ids=spec.grid_ids)
         # normal displacement of each point from its T1, T2, T3
-        dofs = (6 * index[:, None] + np.arange(3)).ravel()
-        weights = np.tile(normal, index.size)
-        expand = sp.csr_matrix(
-            (weights, (np.repeat(np.arange(index.size), 3), np.arange(dofs.size)))
-        )
-        g_w, g_dwdx = g_w @ expand, g_dwdx @ expand
+        t_3 = t_ga[(6 * index[:, None] + np.arange(3)).ravel()].toarray()
+        t_sa = np.einsum("c,pca->pa", normal, t_3.reshape(index.size, 3, -1))
     else:
         if not np.allclose(normal, [0.0, 0.0, 1.0]):
             raise ValueError(
@@ -65,13 +64,13 @@ def _spline_block(spec, aero, structure, grid_xyz):
         g_w, g_dwdx = splines.beam_spline_matrices(
             points, axis / np.linalg.norm(axis), centres, point_ids=spec.grid_ids
         )
-        dofs = (6 * index[:, None] + np.array([2, 3, 4])).ravel()
+        t_sa = t_ga[(6 * index[:, None] + np.array([2, 3, 4])).ravel()].toarray()
     plunge, pitch, force = splines.box_transfer(g_w, g_dwdx, aero.chord[boxes])
-    return spec, boxes, dofs, plunge, pitch, force.T
+    return spec, boxes, t_sa, plunge, pitch, force.T
 
 
 def build_coupling(aero, structure, fe, spline_specs):
-    """Assemble every spline onto the g-set and reduce it to the a-set.
+    """Assemble every spline onto the a-set.
 
     Parameters
     ----------
@@ -84,18 +83,26 @@ def build_coupling(aero, structure, fe, spline_specs):
     """
     grid_xyz = np.array([g.xyz for g in structure.grids])
     t_ga = fe.T_ga.tocsr()
-    n_a, n_boxes = t_ga.shape[1], aero.n_boxes
-    a_set = np.arange(n_a)
-    blocks = [_spline_block(s, aero, structure, grid_xyz) for s in spline_specs]
+    blocks = [_spline_block(s, aero, structure, grid_xyz, t_ga) for s in spline_specs]
+    # the splines are assembled on their own DOF, then reduced to the a-set once
+    t_sa = np.vstack([b[2] for b in blocks] or [np.zeros((0, t_ga.shape[1]))])
+    first = np.cumsum([0] + [b[2].shape[0] for b in blocks])
     matrices = {}
     for what, column, keep in (
         ("plunge", 3, lambda s: s.transfers_displacements),
         ("pitch", 4, lambda s: s.transfers_displacements),
         ("force", 5, lambda s: s.transfers_forces),
     ):
-        # reduce each spline to the a-set first: no dense matrix as wide as the g-set
-        chosen = [(b[column] @ t_ga[b[2]], a_set, b[1]) for b in blocks if keep(b[0])]
-        matrices[what] = splines.assemble_spline(chosen, n_a, n_boxes, box_ids=aero.box_ids)
+        chosen = [
+            (b[column], np.arange(first[i], first[i + 1]), b[1])
+            for i, b in enumerate(blocks)
+            if keep(b[0])
+        ]
+        matrices[what] = splines.assemble_spline(
+            chosen, len(t_sa), aero.n_boxes, box_ids=aero.box_ids
+        )
     return Coupling(
-        plunge=matrices["plunge"], pitch=matrices["pitch"], force=matrices["force"].T.copy()
+        plunge=matrices["plunge"] @ t_sa,
+        pitch=matrices["pitch"] @ t_sa,
+        force=t_sa.T @ matrices["force"].T,
     )

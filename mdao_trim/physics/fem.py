@@ -4,7 +4,8 @@ g-set: 6 DOF per grid in the order of ``Structure.grids``, index 6 * grid_index 
 basic coordinates. RBE2 dependent DOF (m-set) are eliminated by the rigid-link transform
 u_m = G_mn u_n; SPC1 DOF are removed (zero displacement); DOF left with no stiffness are
 removed as NASTRAN's AUTOSPC does; what remains is the a-set (no OMIT/ASET), split into the
-SUPORT set r and the rest l. K and M are reduced as T^T K T with ``u_g = T_ga u_a``.
+SUPORT set r and the rest l. K and M are reduced as T^T K T with ``u_g = T_ga u_a``, formed
+dense (the a-set is solved dense downstream) and stored sparse.
 """
 
 from __future__ import annotations
@@ -76,9 +77,8 @@ class FEModel:
         K is linear in the sizing, so ``stiffness_aa(w)`` is also the directional derivative
         sum_ek w_ek dK_aa/ds_ek for any weights w.
         """
-        return (
-            self.T_ga.T @ _assemble_k(self.unit, self.edofs, sizing, self.K_gg.shape[0]) @ self.T_ga
-        ).tocsc()
+        k_gg = _assemble_k(self.unit, self.edofs, sizing, self.K_gg.shape[0])
+        return sp.csc_matrix(self.T_ga.T @ (k_gg @ self.T_ga.toarray()))
 
     def sizing_jacobian(self, u_a: np.ndarray) -> sp.csr_matrix:
         """d(K_aa u_a)/d sizing, sparse (n_a, 4 n_bar); column 4 * bar_index + k.
@@ -98,15 +98,19 @@ class FEModel:
     def sizing_jacobian_pattern(self) -> tuple[np.ndarray, np.ndarray]:
         """Fixed (rows, cols) of d(K_aa u_a)/d sizing, whatever u_a (for declare_partials).
 
-        Rows of column (e, k) are the a-set DOF that the grids of bar e depend on.
+        Rows of column (e, k) are the a-set DOF that the grids of bar e depend on, ascending.
         """
         t = self.T_ga.tocsr()
-        rows, cols = [], []
-        for e, dofs in enumerate(self.edofs):
-            a_dofs = np.unique(t[dofs].indices)
-            rows.append(np.tile(a_dofs, 4))
-            cols.append(np.repeat(4 * e + np.arange(4), len(a_dofs)))
-        return np.concatenate(rows), np.concatenate(cols)
+        n_a = t.shape[1]
+        # the stored entries of T_ga in the rows of each bar's g-set DOF
+        counts = np.diff(t.indptr)[self.edofs].ravel()
+        first = np.repeat(t.indptr[self.edofs].ravel() - np.cumsum(counts) + counts, counts)
+        bars = np.repeat(np.arange(self.edofs.size) // 12, counts)
+        pairs = np.unique(bars * n_a + t.indices[first + np.arange(counts.sum())])
+        cols = 4 * np.tile(pairs // n_a, 4) + np.repeat(np.arange(4), pairs.size)
+        rows = np.tile(pairs % n_a, 4)
+        order = np.lexsort((rows, cols))
+        return rows[order], cols[order]
 
     def sizing_jacobian_values(self, u_a: np.ndarray, pattern) -> np.ndarray:
         """Values of `sizing_jacobian` at ``pattern = sizing_jacobian_pattern()``."""
@@ -124,9 +128,8 @@ class FEModel:
         With ``aset=True`` the modes on the whole a-set, (n_a, n_r): D on the l rows and the
         identity on the r rows (the [D; I] of the mean-axis constraint).
         """
-        k = self.K_aa
-        k_lr = k[self.l][:, self.r].toarray()
-        d = -spla.splu(k[self.l][:, self.l].tocsc()).solve(k_lr)
+        k = self.K_aa.toarray()
+        d = -spla.splu(sp.csc_matrix(k[np.ix_(self.l, self.l)])).solve(k[np.ix_(self.l, self.r)])
         if not aset:
             return d
         d_a = np.zeros((k.shape[0], len(self.r)))
@@ -141,96 +144,91 @@ def rigid_body_matrix(structure: Structure, ref=(0.0, 0.0, 0.0)) -> np.ndarray:
     Column j is translation (j < 3) or rotation (j >= 3) about basic axis j % 3 through
     ``ref`` (basic, length); the NASTRAN weight check is ``D.T @ M_gg @ D / wtmass``.
     """
-    d = np.zeros((structure.n_dof, 6))
-    for i, grid in enumerate(structure.grids):
-        d[6 * i : 6 * i + 6] = rigid_offset(grid.xyz - np.asarray(ref, dtype=float))
-    return d
+    offsets = _gather(structure.grids, "xyz", 3) - np.asarray(ref, dtype=float)
+    return rigid_offset(offsets).reshape(structure.n_dof, 6)
+
+
+def _gather(cards, name: str, *shape) -> np.ndarray:
+    """Attribute ``name`` of every card, stacked: (len(cards), *shape)."""
+    return np.array([getattr(c, name) for c in cards], dtype=float).reshape(len(cards), *shape)
+
+
+def _assemble(blocks, n: int, scale: float = 1.0) -> sp.csr_matrix:
+    """Sum of dense element blocks, (g-set DOF (n_e, k), values (n_e, k, k)) each, (n, n)."""
+    rows = [np.repeat(d[:, :, None], d.shape[1], axis=2).ravel() for d, _ in blocks]
+    cols = [np.repeat(d[:, None, :], d.shape[1], axis=1).ravel() for d, _ in blocks]
+    data = np.concatenate([v.ravel() for _, v in blocks]) * scale
+    return sp.csr_matrix((data, (np.concatenate(rows), np.concatenate(cols))), shape=(n, n))
 
 
 def _assemble_k(unit, edofs, sizing, n_g) -> sp.csr_matrix:
-    ke = np.einsum("ek,ekij->eij", sizing, unit)
-    rows = np.repeat(edofs[:, :, None], 12, axis=2)
-    cols = np.repeat(edofs[:, None, :], 12, axis=1)
-    return sp.csr_matrix((ke.ravel(), (rows.ravel(), cols.ravel())), shape=(n_g, n_g))
+    return _assemble([(edofs, np.einsum("ek,ekij->eij", sizing, unit))], n_g)
 
 
-def _bar_arrays(s: Structure):
-    unit = np.zeros((len(s.bars), 4, 12, 12))
-    edofs = np.zeros((len(s.bars), 12), dtype=int)
-    sizing = np.zeros((len(s.bars), 4))
-    m_bars = np.zeros((len(s.bars), 12, 12))
-    for e, b in enumerate(s.bars):
-        xa, xb = s.xyz(b.ga), s.xyz(b.gb)
-        unit[e] = bar_unit_stiffness(xa, xb, b.v, b.wa, b.wb)
-        m_bars[e] = bar_lumped_mass(xa, xb, b.wa, b.wb, b.rho * b.A + b.nsm)
-        edofs[e] = np.r_[s.dof(b.ga, 1) + np.arange(6), s.dof(b.gb, 1) + np.arange(6)]
-        sizing[e] = (b.E * b.A, b.E * b.I1, b.E * b.I2, b.G * b.J)
-    return unit, edofs, sizing, m_bars
+def _bar_arrays(s: Structure, xyz: np.ndarray):
+    """Unit stiffness, g-set DOF, sizing and lumped mass of every bar, as batched arrays."""
+    bars, n = s.bars, len(s.bars)
+    ends = np.array([(s.grid_index[b.ga], s.grid_index[b.gb]) for b in bars], int).reshape(n, 2)
+    v, wa, wb = (_gather(bars, name, 3) for name in ("v", "wa", "wb"))
+    props = np.array(
+        [(b.E * b.A, b.E * b.I1, b.E * b.I2, b.G * b.J, b.rho * b.A + b.nsm) for b in bars]
+    ).reshape(n, 5)
+    xa, xb = xyz[ends[:, 0]], xyz[ends[:, 1]]
+    unit = bar_unit_stiffness(xa, xb, v, wa, wb)
+    m_bars = bar_lumped_mass(xa, xb, wa, wb, props[:, 4])
+    edofs = (6 * ends[:, :, None] + np.arange(6)).reshape(n, 12)
+    return unit, edofs, props[:, :4].copy(), m_bars
 
 
 def _assemble_m(s: Structure, m_bars, edofs) -> sp.csr_matrix:
-    rows = [np.repeat(edofs[:, :, None], 12, axis=2).ravel()]
-    cols = [np.repeat(edofs[:, None, :], 12, axis=1).ravel()]
-    data = [m_bars.ravel()]
-    for c in s.cmass2:
-        rows.append([s.dof(c.grid, c.component)])
-        cols.append(rows[-1])
-        data.append([c.mass])
-    for c in s.conm2:
-        dofs = s.dof(c.grid, 1) + np.arange(6)
-        rows.append(np.repeat(dofs, 6))
-        cols.append(np.tile(dofs, 6))
-        data.append(point_mass(c.mass, c.offset, c.inertia).ravel())
-    n = s.n_dof
-    m = sp.csr_matrix(
-        (np.concatenate(data), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n)
+    cmass2 = np.array([s.dof(c.grid, c.component) for c in s.cmass2], dtype=int)[:, None]
+    conm2 = 6 * np.array([s.grid_index[c.grid] for c in s.conm2], dtype=int)[:, None]
+    m_conm2 = point_mass(
+        _gather(s.conm2, "mass"), _gather(s.conm2, "offset", 3), _gather(s.conm2, "inertia", 3, 3)
     )
-    return m * s.wtmass
+    m_cmass2 = _gather(s.cmass2, "mass", 1, 1)
+    blocks = [(edofs, m_bars), (cmass2, m_cmass2), (conm2 + np.arange(6), m_conm2)]
+    return _assemble(blocks, s.n_dof, s.wtmass)
 
 
-def _rbe2_transform(s: Structure) -> tuple[sp.csr_matrix, np.ndarray]:
-    """T_gn (n_g, n_n) with u_g = T_gn u_n, and the n-set g indices; chains are resolved."""
-    owner: dict[int, int] = {}
-    rows, cols, data = [], [], []
-    for r in s.rbe2:
-        for dep in r.dependent:
-            link = rigid_offset(s.xyz(dep) - s.xyz(r.gn))
-            for c in r.components:
-                dof = s.dof(dep, c)
-                if dof in owner:
-                    raise ValueError(
-                        f"RBE2 {r.id}: grid {dep} component {c} is already "
-                        f"dependent in RBE2 {owner[dof]}; a DOF can be "
-                        "dependent only once"
-                    )
-                owner[dof] = r.id
-                for j in np.flatnonzero(link[c - 1]):
-                    rows.append(dof)
-                    cols.append(s.dof(r.gn, 1) + j)
-                    data.append(link[c - 1, j])
+def _rbe2_transform(s: Structure, xyz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """T_gn (n_g, n_n) with u_g = T_gn u_n, dense, and the n-set g indices; chains resolved."""
+    links = [(r.id, dep, c, r.gn) for r in s.rbe2 for dep in r.dependent for c in r.components]
+    ids, dep, comp, gn = np.array(links, dtype=int).reshape(-1, 4).T
+    dep_i, gn_i = (np.array([s.grid_index[g] for g in grids], dtype=int) for grids in (dep, gn))
+    dofs = 6 * dep_i + comp - 1
+    m_set, first = np.unique(dofs, return_index=True)
+    if m_set.size < dofs.size:
+        i = np.setdiff1d(np.arange(dofs.size), first)[0]  # the first repeated DOF
+        raise ValueError(
+            f"RBE2 {ids[i]}: grid {dep[i]} component {comp[i]} is already dependent in RBE2 "
+            f"{ids[first[np.searchsorted(m_set, dofs[i])]]}; a DOF can be dependent only once"
+        )
     n_g = s.n_dof
-    m_set = np.array(sorted(owner), dtype=int)
-    n_set = np.setdiff1d(np.arange(n_g), m_set)
-    t_rows, t_cols, t_data = [n_set], [np.arange(len(n_set))], [np.ones(len(n_set))]
-    if len(m_set):
+    pos = np.full(n_g, -1)  # position of each g-set DOF in the n-set or (if m) the m-set
+    pos[m_set] = np.arange(m_set.size)
+    is_n = pos < 0
+    n_set = np.flatnonzero(is_n)
+    pos[n_set] = np.arange(n_set.size)
+    # G: each dependent DOF's row of the rigid link from its independent grid, nonzeros
+    link = rigid_offset(xyz[dep_i] - xyz[gn_i])[np.arange(dofs.size), comp - 1]
+    row, j = np.nonzero(link)
+    row, col, val = pos[dofs[row]], 6 * gn_i[row] + j, link[row, j]
+    t_mn = np.zeros((m_set.size, n_set.size))
+    t_mn[row[is_n[col]], pos[col[is_n[col]]]] = val[is_n[col]]
+    chained = ~is_n[col]
+    if chained.any():
         # u_m = G_mm u_m + G_mn u_n: an independent grid can itself be dependent elsewhere.
-        g = sp.csr_matrix((data, (rows, cols)), shape=(n_g, n_g))
-        g_mm, g_mn = g[m_set][:, m_set], g[m_set][:, n_set]
-        t_mn = g_mn.tocoo()
-        if g_mm.nnz:
-            try:
-                lu = spla.splu((sp.eye(len(m_set)) - g_mm).tocsc())
-            except RuntimeError as err:
-                raise ValueError("RBE2 elements form a closed dependency loop; break it") from err
-            t_mn = sp.coo_matrix(lu.solve(g_mn.toarray()))
-        t_rows.append(m_set[t_mn.row])
-        t_cols.append(t_mn.col)
-        t_data.append(t_mn.data)
-    t = sp.csr_matrix(
-        (np.concatenate(t_data), (np.concatenate(t_rows), np.concatenate(t_cols))),
-        shape=(n_g, len(n_set)),
-    )
-    return t, n_set
+        g_mm = sp.csc_matrix((val[chained], (row[chained], pos[col[chained]])), (m_set.size,) * 2)
+        try:
+            lu = spla.splu((sp.eye(m_set.size) - g_mm).tocsc())
+        except RuntimeError as err:
+            raise ValueError("RBE2 elements form a closed dependency loop; break it") from err
+        t_mn = lu.solve(t_mn)
+    t_gn = np.zeros((n_g, n_set.size))
+    t_gn[n_set, np.arange(n_set.size)] = 1.0
+    t_gn[m_set] = t_mn
+    return t_gn, n_set
 
 
 def assemble(structure: Structure, check_singular: bool = True) -> FEModel:
@@ -251,35 +249,40 @@ def assemble(structure: Structure, check_singular: bool = True) -> FEModel:
         or a singular l-set stiffness (the SUPORT DOF do not remove every rigid-body mode).
     """
     s = structure
-    unit, edofs, sizing, m_bars = _bar_arrays(s)
+    xyz = _gather(s.grids, "xyz", 3)
+    unit, edofs, sizing, m_bars = _bar_arrays(s, xyz)
     k_gg = _assemble_k(unit, edofs, sizing, s.n_dof)
     m_gg = _assemble_m(s, m_bars, edofs)
-    t_gn, n_set = _rbe2_transform(s)
-    pos_n = {g: i for i, g in enumerate(n_set)}
-    spc = {s.dof(g, c) for c1 in s.spc1 for g in c1.grids for c in c1.components}
-    bad = sorted(d for d in spc if d not in pos_n)
-    if bad:
+    t_gn, n_set = _rbe2_transform(s, xyz)
+    spc = [s.dof(g, c) for c1 in s.spc1 for g in c1.grids for c in c1.components]
+    spc = np.unique(np.array(spc, dtype=int))
+    bad = spc[~np.isin(spc, n_set)]
+    if bad.size:
         raise ValueError(
             f"SPC1 constrains RBE2 dependent DOF {_names(s, bad)}; constrain "
             "the independent grid instead"
         )
-    f_set = np.array([g for g in n_set if g not in spc], dtype=int)
-    t_gf = t_gn[:, [pos_n[g] for g in f_set]]
-    diag = (t_gf.T @ k_gg @ t_gf).diagonal()
+    free = ~np.isin(n_set, spc)
+    f_set, t_gf = n_set[free], t_gn[:, free]
+    kt = k_gg @ t_gf
+    diag = np.einsum("gf,gf->f", t_gf, kt)  # of K_ff = T_gf^T K_gg T_gf
     rot = f_set % 6 >= 3
     ref = np.where(rot, diag[rot].max(initial=0.0), diag[~rot].max(initial=0.0))
     dead = diag <= AUTOSPC_EPS * ref
-    a_to_g = f_set[~dead]
-    t_ga = t_gf[:, np.flatnonzero(~dead)].tocsr()
-    a_pos = {g: i for i, g in enumerate(a_to_g)}
-    sup = [s.dof(p.grid, c) for p in s.suport for c in p.components]
-    missing = [d for d in sup if d not in a_pos]
-    if missing:
+    keep = np.flatnonzero(~dead)
+    a_to_g = f_set[keep]
+    a_pos = np.full(s.n_dof, -1)
+    a_pos[a_to_g] = np.arange(a_to_g.size)
+    sup = np.array([s.dof(p.grid, c) for p in s.suport for c in p.components], dtype=int)
+    r = a_pos[sup]
+    if np.any(r < 0):
         raise ValueError(
-            f"SUPORT DOF {_names(s, missing)} are constrained, RBE2 dependent "
+            f"SUPORT DOF {_names(s, sup[r < 0])} are constrained, RBE2 dependent "
             "or have no stiffness; support independent, free DOF"
         )
-    r = np.array([a_pos[d] for d in sup], dtype=int)
+    t_ga = sp.csr_matrix(t_gf[:, keep])
+    k_aa = t_ga.T @ kt[:, keep]
+    l = np.delete(np.arange(a_to_g.size), r)
     fem = FEModel(
         grid_ids=np.array([g.id for g in s.grids]),
         K_gg=k_gg,
@@ -288,17 +291,17 @@ def assemble(structure: Structure, check_singular: bool = True) -> FEModel:
         a_dofs=_names(s, a_to_g, as_array=True),
         a_to_g=a_to_g,
         r=r,
-        l=np.setdiff1d(np.arange(len(a_to_g)), r),
+        l=l,
         autospc=_names(s, f_set[dead], as_array=True),
-        K_aa=(t_ga.T @ k_gg @ t_ga).tocsc(),
-        M_aa=(t_ga.T @ m_gg @ t_ga).tocsc(),
+        K_aa=sp.csc_matrix(k_aa),
+        M_aa=sp.csc_matrix(t_ga.T @ (m_gg @ t_gf[:, keep])),
         bar_ids=np.array([b.id for b in s.bars], dtype=int),
         sizing=sizing,
         unit=unit,
         edofs=edofs,
     )
-    if check_singular and len(fem.l):
-        _check_nonsingular(fem.K_aa[fem.l][:, fem.l].tocsc())
+    if check_singular and len(l):
+        _check_nonsingular(sp.csc_matrix(k_aa[np.ix_(l, l)]))
     return fem
 
 

@@ -44,10 +44,14 @@ def _check_duplicates(d2, scale2, names, what):
 
 
 def _ips_kernel(dx, dy):
-    """r^2 ln r^2 and its x-derivative 2 dx (ln r^2 + 1); both tend to 0 as r -> 0."""
-    r2 = dx * dx + dy * dy
-    log_r2 = np.log(np.where(r2 > 0.0, r2, 1.0))  # log(1) = 0 gives the r = 0 limits
-    return r2 * log_r2, 2.0 * dx * (log_r2 + 1.0)
+    """r^2 ln r^2 and its x-derivative 2 dx (ln r^2 + 1), both 0 at r = 0; few temporaries."""
+    r2 = dx * dx
+    r2 += dy * dy
+    log_r2 = np.log(r2, out=np.zeros_like(r2), where=r2 > 0.0)  # 0 gives the r = 0 limits
+    kernel = r2 * log_r2
+    log_r2 += 1.0
+    log_r2 *= 2.0 * dx
+    return kernel, log_r2
 
 
 def ips_matrices(points_xy, eval_xy, point_ids=None):
@@ -114,8 +118,11 @@ def ips_matrices(points_xy, eval_xy, point_ids=None):
     coef = lu_solve(lu_factor(system), rhs)
 
     k_ep, kx_ep = _ips_kernel(e[:, None, 0] - p[None, :, 0], e[:, None, 1] - p[None, :, 1])
-    g_w = np.column_stack([np.ones(len(e)), e]) @ coef[:3] + k_ep @ coef[3:]
-    g_dwdx = (coef[1][None, :] + kx_ep @ coef[3:]) / scale
+    g_w = k_ep @ coef[3:]
+    g_w += np.column_stack([np.ones(len(e)), e]) @ coef[:3]
+    g_dwdx = kx_ep @ coef[3:]
+    g_dwdx += coef[1]
+    g_dwdx /= scale
     return g_w, g_dwdx
 
 

@@ -83,3 +83,23 @@ def test_nan_and_bad_values():
         parse_components("127", "SPC1 2")
     with pytest.raises(ValueError, match="RBE2 6: needs dependent grids"):
         Rbe2(6, 1, "123", (1,))
+
+
+def test_the_first_bad_bar_is_named():
+    good = Bar(200, 1, 2, [0, 0, 1], **PROPS)
+    parallel = Bar(202, 1, 2, [0, -3.0, 0], **PROPS)
+    short = Bar(203, 1, 2, [0, 0, 1], **PROPS, wb=[0, -2.5, 0])
+    with pytest.raises(ValueError, match="CBAR 202: orientation vector"):
+        Structure(grids(), bars=[good, parallel, short])
+    with pytest.raises(ValueError, match="CBAR 203: zero length"):
+        Structure(grids(), bars=[good, short, parallel])
+    with pytest.raises(ValueError, match="CBAR 204: zero length"):
+        Structure(grids(), bars=[good, Bar(204, 3, 3, [0, 0, 1], **PROPS)])
+
+
+def test_conm2_inertia_checks():
+    with pytest.raises(ValueError, match="CONM2 3: mass and inertia must be finite"):
+        Conm2(3, 1, 1.0, inertia=np.diag([1.0, np.nan, 1.0]))
+    with pytest.raises(ValueError, match="CONM2 3: inertia must be a symmetric 3x3"):
+        Conm2(3, 1, 1.0, inertia=np.eye(2))
+    Conm2(3, 1, 1.0, inertia=[[1.0, 0.1, 0], [0.1 + 1e-9, 1, 0], [0, 0, 1]])  # within allclose

@@ -143,3 +143,29 @@ def test_point_mass_inertia_transfer():
     assert np.allclose(mm[:3, :3], m * np.eye(3))
     assert np.allclose(mm[:3, 3:], -m * skew(c))  # force = m (a + alpha x c)
     assert np.allclose(mm[3:, 3:], jc + m * (c @ c * np.eye(3) - np.outer(c, c)))
+
+
+def test_batched_elements_equal_one_at_a_time():
+    """Leading axes broadcast: a batch of bars gives each bar's own matrices."""
+    rng = np.random.default_rng(3)
+    xa, xb, v, wa, wb, c = rng.standard_normal((6, 5, 3))
+    mpl, jc = rng.uniform(1.0, 2.0, 5), rng.standard_normal((5, 3, 3))
+    length, rot = bar_frame(xa, xb, v)
+    unit = bar_unit_stiffness(xa, xb, v, wa, wb)
+    mass = bar_lumped_mass(xa, xb, wa, wb, mpl, 0.5)
+    points = point_mass(mpl, c, jc)
+    assert unit.shape == (5, 4, 12, 12) and mass.shape == (5, 12, 12)
+    for e in range(5):
+        one_length, one_rot = bar_frame(xa[e], xb[e], v[e])
+        assert length[e] == pytest.approx(one_length, rel=1e-15)
+        assert np.allclose(rot[e], one_rot, rtol=0, atol=1e-15)
+        one = bar_unit_stiffness(xa[e], xb[e], v[e], wa[e], wb[e])
+        assert np.allclose(unit[e], one, rtol=0, atol=1e-14 * abs(one).max())
+        one = bar_lumped_mass(xa[e], xb[e], wa[e], wb[e], mpl[e], 0.5)
+        assert np.allclose(mass[e], one, rtol=0, atol=1e-14 * abs(one).max())
+        assert np.allclose(points[e], point_mass(mpl[e], c[e], jc[e]), rtol=1e-14)
+        assert np.array_equal(rigid_offset(c)[e], rigid_offset(c[e]))
+        assert np.array_equal(skew(c)[e], skew(c[e]))
+    # a shared orientation vector broadcasts against the batch
+    shared = bar_unit_stiffness(xa, xb, v[0], wa, wb)[2]
+    assert np.allclose(shared, bar_unit_stiffness(xa[2], xb[2], v[0], wa[2], wb[2]))

@@ -186,3 +186,34 @@ def test_set_errors():
     twice = rbe + [Rbe2(6, 2, (3, 4), (3,))]
     with pytest.raises(ValueError, match="already dependent in RBE2 5"):
         assemble(Structure(grids, bars, rbe2=twice))
+
+
+def test_a_set_matrices_are_the_reduced_g_set_ones(goland):
+    structure, fem = goland
+    t = fem.T_ga
+    for reduced, full in ((fem.K_aa, fem.K_gg), (fem.M_aa, fem.M_gg)):
+        expected = (t.T @ full @ t).toarray()
+        assert np.allclose(reduced.toarray(), expected, rtol=0, atol=1e-14 * abs(expected).max())
+    # every column of T_ga is one a-set DOF: unit at its own g-set DOF
+    assert np.array_equal(t.toarray()[fem.a_to_g], np.eye(len(fem.a_to_g)))
+
+
+def test_sizing_jacobian_pattern_lists_the_a_set_dof_of_each_bar(goland):
+    _, fem = goland
+    rows, cols = fem.sizing_jacobian_pattern()
+    t = fem.T_ga.toarray()
+    expected_rows, expected_cols = [], []
+    for e, dofs in enumerate(fem.edofs):
+        a_dofs = np.flatnonzero(np.any(t[dofs] != 0.0, axis=0))
+        expected_rows += [a_dofs] * 4
+        expected_cols += [np.full(a_dofs.size, 4 * e + k) for k in range(4)]
+    assert np.array_equal(rows, np.concatenate(expected_rows))
+    assert np.array_equal(cols, np.concatenate(expected_cols))
+
+
+def test_rbe2_closed_loop_is_an_error():
+    grids = [Grid(1, [0, 0, 0]), Grid(2, [1.0, 0, 0]), Grid(3, [0, 1.0, 0])]
+    bars = [Bar(1, 1, 3, [0, 0, 1.0], A, I1, I2, J, E, G)]
+    loop = [Rbe2(1, 1, (1, 2, 3, 4, 5, 6), (2,)), Rbe2(2, 2, (1, 2, 3, 4, 5, 6), (1,))]
+    with pytest.raises(ValueError, match="closed dependency loop"):
+        assemble(Structure(grids, bars, rbe2=loop))

@@ -140,17 +140,25 @@ def _panel(bdf_model, caero):
     )
 
 
-def _aelist_boxes(bdf_model, list_id, box_ids, where):
-    if list_id not in bdf_model.aelists:
+def _aelists(bdf_model, box_ids):
+    """Boxes of every AELIST, by id; box_ids is the set of the model's box ids."""
+    aelists = {}
+    for list_id, aelist in bdf_model.aelists.items():
+        boxes = [int(b) for b in aelist.elements]
+        missing = sorted(set(boxes).difference(box_ids))
+        if missing:
+            raise ValueError(f"AELIST {list_id} names aero boxes that do not exist: {missing}")
+        aelists[list_id] = boxes
+    return aelists
+
+
+def _aelist_boxes(aelists, list_id, where):
+    if list_id not in aelists:
         raise ValueError(f"{where}: AELIST {list_id} is not defined")
-    boxes = [int(b) for b in bdf_model.aelists[list_id].elements]
-    missing = sorted(set(boxes) - set(box_ids))
-    if missing:
-        raise ValueError(f"AELIST {list_id} names aero boxes that do not exist: {missing}")
-    return boxes
+    return aelists[list_id]
 
 
-def _control(bdf_model, surf, box_ids):
+def _control(bdf_model, surf, aelists):
     where = f"AESURF {surf.aesid} ({surf.label})"
     if surf.cid2 is not None or surf.alid2 is not None:
         raise ValueError(
@@ -164,7 +172,7 @@ def _control(bdf_model, surf, box_ids):
     coord = _coord(bdf_model, surf.cid1, where)
     if coord.type[-1] != "R":
         raise ValueError(f"{where}: hinge system CID1 {surf.cid1} must be rectangular")
-    boxes = _aelist_boxes(bdf_model, surf.alid1, box_ids, where)
+    boxes = _aelist_boxes(aelists, surf.alid1, where)
     return ControlSurface(surf.label, boxes, coord.origin, coord.j, surf.crefc, surf.crefs)
 
 
@@ -174,14 +182,12 @@ def _box_range(panel, box1, box2, where):
     if box1 not in ids or box2 not in ids:
         raise ValueError(f"{where}: boxes {box1}..{box2} are not boxes of {panel.name}")
     (s1, c1), (s2, c2) = (divmod(b - panel.first_box_id, panel.n_chord) for b in (box1, box2))
-    return [
-        panel.first_box_id + s * panel.n_chord + c
-        for s in range(min(s1, s2), max(s1, s2) + 1)
-        for c in range(min(c1, c2), max(c1, c2) + 1)
-    ]
+    strips = np.arange(min(s1, s2), max(s1, s2) + 1)[:, None]
+    chords = np.arange(min(c1, c2), max(c1, c2) + 1)
+    return (panel.first_box_id + strips * panel.n_chord + chords).ravel().tolist()
 
 
-def _spline(bdf_model, spline, panels, box_ids):
+def _spline(bdf_model, spline, panels, aelists):
     where = f"{spline.type} {spline.eid}"
     if spline.dz != 0.0:
         raise ValueError(f"{where}: DZ = {spline.dz}; smoothing splines are not supported")
@@ -189,7 +195,7 @@ def _spline(bdf_model, spline, panels, box_ids):
         raise ValueError(f"{where}: CAERO {spline.caero} is not a CAERO1 of the deck")
     panel = panels[spline.caero]
     if spline.type == "SPLINE4":
-        boxes = _aelist_boxes(bdf_model, spline.aelist, box_ids, where)
+        boxes = _aelist_boxes(aelists, spline.aelist, where)
         outside = sorted(set(boxes) - set(panel.box_ids.tolist()))
         if outside:
             raise ValueError(
@@ -276,10 +282,10 @@ def read_aero(bdf_model, units=None):
     panels = {eid: _panel(bdf_model, c) for eid, c in sorted(bdf_model.caeros.items())}
     if not panels:
         raise ValueError("the deck has no CAERO1 card")
-    box_ids = set(np.concatenate([p.box_ids for p in panels.values()]).tolist())
-    for list_id in bdf_model.aelists:
-        _aelist_boxes(bdf_model, list_id, box_ids, f"AELIST {list_id}")
-    controls = [_control(bdf_model, s, box_ids) for _, s in sorted(bdf_model.aesurf.items())]
+    aelists = _aelists(
+        bdf_model, set(np.concatenate([p.box_ids for p in panels.values()]).tolist())
+    )
+    controls = [_control(bdf_model, s, aelists) for _, s in sorted(bdf_model.aesurf.items())]
     aero = AeroModel(panels.values(), controls, reference, units or UnitSystem())
-    splines = [_spline(bdf_model, s, panels, box_ids) for _, s in sorted(bdf_model.splines.items())]
+    splines = [_spline(bdf_model, s, panels, aelists) for _, s in sorted(bdf_model.splines.items())]
     return aero, splines, _trim_cases(bdf_model)

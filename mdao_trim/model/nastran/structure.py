@@ -137,7 +137,7 @@ def _bar(model, elem, xyz, bad: list[str]) -> Bar | None:
     if mat is None or mat.type != "MAT1" or mat.e is None:
         bad.append(f"{getattr(mat, 'type', 'missing material')} {prop.mid} (MAT1 with E)")
         return None
-    if elem.x is not None and not np.all(np.isnan(np.asarray(elem.x, dtype=float))):
+    if elem.x is not None and not np.isnan(np.asarray(elem.x, dtype=float)).all():
         v = np.asarray(elem.x, dtype=float)
     elif elem.g0 is not None:
         # NASTRAN: the vector points from grid GA (not end A) to G0.
