@@ -63,9 +63,8 @@ KEYS += ("ours_totals_s", "oas_totals_s", "floor_lu_s")
 
 def ours_aero(n_boxes):
     """Cold rigid analysis: model, lattice (AIC + LU), problem set-up and run."""
-    problem = om.Problem(reports=False)
     point = RigidAeroPoint(model=rectangular_wing(n_boxes), mach=MACH, induced_drag=None)
-    problem.model.add_subsystem("cruise", point, promotes=["*"])
+    problem = om.Problem(point, reports=False)  # the point is the model: no wrapper group
     problem.setup()
     problem.set_val("alpha", 0.05)
     problem.set_val("dynamic_pressure", Q_PSF)
@@ -79,8 +78,7 @@ def ours_aeroelastic(deck):
     model = case.lattice.model
     strips = list(range(model.n_strips))
     point = FlapSchedulePoint(case=case, wing_strips=strips, cd0=CD0, cd2=0.38 * CD0)
-    problem = om.Problem(reports=False)
-    problem.model.add_subsystem("point", point, promotes=["*"])
+    problem = om.Problem(point, reports=False)
     problem.setup()
     problem.run_model()
     return problem

@@ -1,4 +1,4 @@
-"""Flight-condition performance outputs: profile drag and WRBM (Eq 6, 24, 36-43)."""
+"""Flight-condition performance outputs: profile and total drag, WRBM (Eq 6, 24, 36-44)."""
 
 import numpy as np
 import openmdao.api as om
@@ -72,3 +72,16 @@ class RootBendingMoment(om.ExplicitComponent):
     def compute_partials(self, inputs, partials):
         partials["WRBM", "G"] = inputs["dynamic_pressure"][0] * self._row
         partials["WRBM", "dynamic_pressure"] = self._row @ inputs["G"][self._boxes]
+
+
+class TotalDrag(om.ExplicitComponent):
+    """Total drag coefficient CD = CDi + CDp (Eq 44)."""
+
+    def setup(self):
+        self.add_input("CDi", val=0.0, desc="induced drag coefficient")
+        self.add_input("CDp", val=0.0, desc="profile drag coefficient")
+        self.add_output("CD", val=0.0, desc="drag coefficient")
+        self.declare_partials("CD", ["CDi", "CDp"], val=1.0)
+
+    def compute(self, inputs, outputs):
+        outputs["CD"] = inputs["CDi"] + inputs["CDp"]

@@ -26,21 +26,30 @@ class AeroelasticPoint(om.Group):
         Add the twist input.
     twist_modes : ndarray (n_strips, m), optional
         Strip twist per unit of each ``twist`` entry; default one entry per strip.
+    twist_name : str
+        Promoted name of the twist input.
     """
 
     def initialize(self):
         self.options.declare("case", recordable=False)
         self.options.declare("twist", default=True, types=bool)
         self.options.declare("twist_modes", default=None, allow_none=True, recordable=False)
+        self.options.declare("twist_name", default="twist", types=str)
+
+    def _twist(self):
+        """(twist options of the trim components, promoted name of the twist input)."""
+        twist = {name: self.options[name] for name in ("twist", "twist_modes")}
+        return twist, self.options["twist_name"]
 
     def setup(self):
         case = self.options["case"]
         system, free = case.system, case.trim_case.free_names
         lattice = system.lattice
-        twist = {name: self.options[name] for name in ("twist", "twist_modes")}
+        twist, twist_name = self._twist()
         kwargs = dict(system=system, free=free, **twist)
-        self.add_subsystem("trim", AeroelasticTrim(**kwargs), promotes=["*"])
-        self.add_subsystem("strengths", ElasticStrength(**kwargs), promotes=["*"])
+        promotes = [("twist", twist_name), "*"] if twist["twist"] else ["*"]
+        self.add_subsystem("trim", AeroelasticTrim(**kwargs), promotes=promotes)
+        self.add_subsystem("strengths", ElasticStrength(**kwargs), promotes=promotes)
         self.add_subsystem("strip_loads", StripLoads(lattice=lattice), promotes=["*"])
         self.add_subsystem("forces", ForceCoefficients(lattice=lattice), promotes=["*"])
         self.add_subsystem("hinge_moments", HingeMoments(lattice=lattice), promotes=["*"])
@@ -50,6 +59,7 @@ class AeroelasticPoint(om.Group):
             values = [
                 fixed.get(system.names[j], 0.0) if j < len(system.names) else 0.0 for j in cols
             ]
+            name = twist_name if name == "twist" else name
             self.set_input_defaults(name, values, units=units)
         pressure = lattice.model.units.pressure
         self.set_input_defaults("dynamic_pressure", case.q, units=pressure)

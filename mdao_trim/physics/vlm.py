@@ -269,11 +269,21 @@ def hinge_moment_matrix(model):
     NASTRAN's hinge moment about the y axis of the AESURF coordinate system. Divide by the
     surface's ref_chord * ref_area for the coefficient C_H.
     """
-    rows = [
-        box_set_moment_matrix(model, model.box_index(c.box_ids), c.hinge_origin, c.hinge_axis)
-        for c in model.controls
-    ]
-    return sp.csr_matrix(np.array(rows).reshape(len(model.controls), model.n_boxes))
+    shape = (len(model.controls), model.n_boxes)
+    if not model.controls:
+        return sp.csr_matrix(shape)
+    boxes = [model.box_index(c.box_ids) for c in model.controls]
+    rows = np.repeat(np.arange(shape[0]), [b.size for b in boxes])
+    cols = np.concatenate(boxes)
+    origin = np.array([c.hinge_origin for c in model.controls], dtype=float)
+    axis = np.array([c.hinge_axis for c in model.controls], dtype=float)
+    axis /= np.linalg.norm(axis, axis=1, keepdims=True)
+    # all surfaces at once: box_set_moment_matrix of each surface's boxes about its hinge
+    arms = np.cross(model.force_point[cols] - origin[rows], model.normal[cols])
+    values = np.einsum("ij,ij->i", arms, axis[rows]) * box_load_factors(model)[cols]
+    matrix = sp.csr_matrix((values, (rows, cols)), shape=shape)
+    matrix.eliminate_zeros()
+    return matrix
 
 
 def strip_normal_force_matrix(model, lift_only=False):
