@@ -3,9 +3,13 @@
 import numpy as np
 import pytest
 
-from mdao_trim.components.performance import ProfileDrag, RootBendingMoment
+from mdao_trim.components.performance import ProfileDrag, RootBendingMoment, TotalDrag
 from mdao_trim.physics import vlm
 from tests.components.helpers import assert_partials, small_lattice
+
+
+def test_total_drag_partials():
+    assert_partials(TotalDrag(), {"CDi": 1, "CDp": 1})
 
 
 def test_profile_drag_partials():
