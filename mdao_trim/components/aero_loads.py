@@ -1,6 +1,5 @@
 """Aerodynamic outputs that are linear in the vortex strengths: c_n, CL, CM, hinge moments."""
 
-import numpy as np
 import openmdao.api as om
 
 
@@ -79,7 +78,7 @@ class HingeMoments(om.ExplicitComponent):
             "C_H", "G", rows=coo.row, cols=coo.col, val=coo.data * self._scale[coo.row]
         )
         self.declare_partials("HM", "G", rows=coo.row, cols=coo.col)
-        self.declare_partials("HM", "dynamic_pressure", rows=np.arange(k), cols=np.zeros(k, int))
+        self.declare_partials("HM", "dynamic_pressure")
 
     def compute(self, inputs, outputs):
         per_q = self._map @ inputs["G"]
@@ -88,4 +87,4 @@ class HingeMoments(om.ExplicitComponent):
 
     def compute_partials(self, inputs, partials):
         partials["HM", "G"] = inputs["dynamic_pressure"][0] * self._coo.data
-        partials["HM", "dynamic_pressure"] = self._map @ inputs["G"]
+        partials["HM", "dynamic_pressure"] = (self._map @ inputs["G"])[:, None]

@@ -173,10 +173,10 @@ class AeroelasticTrim(om.ImplicitComponent):
             self.declare_partials(
                 "u_l", name, rows=position[rows[keep][mask]], cols=cols[keep][mask] // 4
             )
-            # R_r has no stiffness term, but trim_free depends on the sizing through u_l inside
-            # this component: OpenMDAO's relevance graph only sees declared (output, input)
-            # pairs, and without this (zero) block it drops trim_free from sizing derivatives.
-            self.declare_partials("trim_free", name, rows=[0], cols=[0])
+        # R_r has no stiffness term, but trim_free depends on the sizing through u_l inside this
+        # component: OpenMDAO's relevance graph only sees declared (output, input) pairs, and
+        # without these (zero, dense: n_free rows) blocks it drops trim_free from sizing totals.
+        self.declare_partials("trim_free", list(SIZING))
         self._system = system
         self._factor_key = None
 

@@ -89,8 +89,10 @@ class InducedDrag(om.ExplicitComponent):
         self._scale = model.strip_chord[strips] / c_ref
         self.add_input("c_n", shape=model.n_strips, desc="strip normal-force coefficient")
         self.add_output("CDi", val=0.0, desc="induced drag coefficient (full aircraft)")
-        # CDi does not depend on the strips left out: declare only the included columns
-        self.declare_partials("CDi", "c_n", rows=np.zeros(strips.size, int), cols=strips)
+        # one dense row (zero at the strips left out): a sparse declaration of a row vector
+        # saves nothing and costs OpenMDAO a pattern check
+        self.declare_partials("CDi", "c_n")
+        self._row = np.zeros((1, model.n_strips))
 
     def _included_strips(self, model):
         """Validated indices of the included strips, in the order given."""
@@ -163,4 +165,5 @@ class InducedDrag(om.ExplicitComponent):
     def compute_partials(self, inputs, partials):
         g = inputs["c_n"][self._strips] * self._scale
         # A is symmetric: d(g A g)/dg = 2 A g, and dg/dc_n = c / c_ref
-        partials["CDi", "c_n"] = 2.0 * (self._matrix @ g) * self._scale
+        self._row[0, self._strips] = 2.0 * (self._matrix @ g) * self._scale
+        partials["CDi", "c_n"] = self._row

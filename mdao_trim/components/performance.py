@@ -29,16 +29,16 @@ class ProfileDrag(om.ExplicitComponent):
         self._weight = np.broadcast_to(self.options["cd2"], area.shape) * area
         self.add_input("c_n", shape=model.n_strips, desc="strip normal-force coefficients")
         self.add_output("CDp", val=0.0, desc="profile drag coefficient")
-        self.declare_partials(
-            "CDp", "c_n", rows=np.zeros(self._strips.size, int), cols=self._strips
-        )
+        self.declare_partials("CDp", "c_n")  # one dense row, zero off the wing strips
+        self._row = np.zeros((1, model.n_strips))
 
     def compute(self, inputs, outputs):
         c_n = inputs["c_n"][self._strips]
         outputs["CDp"] = self._cd0_term + np.sum(self._weight * c_n**2)
 
     def compute_partials(self, inputs, partials):
-        partials["CDp", "c_n"] = 2.0 * self._weight * inputs["c_n"][self._strips]
+        self._row[0, self._strips] = 2.0 * self._weight * inputs["c_n"][self._strips]
+        partials["CDp", "c_n"] = self._row
 
 
 class RootBendingMoment(om.ExplicitComponent):
@@ -57,21 +57,20 @@ class RootBendingMoment(om.ExplicitComponent):
         lattice = self.options["lattice"]
         model = lattice.model
         boxes = np.concatenate([model.strip_boxes[s] for s in self.options["strips"]])
-        row = vlm.box_set_moment_matrix(model, boxes, self.options["origin"], (1.0, 0.0, 0.0))
-        self._boxes, self._row = boxes, row[boxes]
+        # one dense row, zero off the wing boxes
+        self._row = vlm.box_set_moment_matrix(model, boxes, self.options["origin"], (1, 0, 0))
         units = model.units
         self.add_input("G", shape=model.n_boxes, units=units.length)
         self.add_input("dynamic_pressure", val=1.0, units=units.pressure)
         self.add_output("WRBM", val=0.0, units=units.moment, desc="wing-root bending moment")
-        self.declare_partials("WRBM", "G", rows=np.zeros(boxes.size, int), cols=boxes)
-        self.declare_partials("WRBM", "dynamic_pressure")
+        self.declare_partials("WRBM", ["G", "dynamic_pressure"])
 
     def compute(self, inputs, outputs):
-        outputs["WRBM"] = inputs["dynamic_pressure"][0] * (self._row @ inputs["G"][self._boxes])
+        outputs["WRBM"] = inputs["dynamic_pressure"][0] * (self._row @ inputs["G"])
 
     def compute_partials(self, inputs, partials):
         partials["WRBM", "G"] = inputs["dynamic_pressure"][0] * self._row
-        partials["WRBM", "dynamic_pressure"] = self._row @ inputs["G"][self._boxes]
+        partials["WRBM", "dynamic_pressure"] = self._row @ inputs["G"]
 
 
 class TotalDrag(om.ExplicitComponent):
