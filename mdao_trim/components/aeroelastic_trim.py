@@ -25,6 +25,8 @@ _RIGID_INPUTS = {
     "URDD3": ("load_factor", None),  # deck units, converted by AUNITS
 }
 SIZING = ("EA", "EI1", "EI2", "GJ")
+#: largest sizing-Jacobian block (l-set DOF x bars) declared dense
+DENSE_ENTRIES = 20_000
 
 
 def trim_inputs(system, free, fixed_names=None, twist=True, twist_modes=None):
@@ -161,18 +163,23 @@ class AeroelasticTrim(om.ImplicitComponent):
             self.add_input(name, fe.sizing[:, k], units=unit, desc=f"{name} of each bar")
         wrt = ["u_l", "trim_free", "dynamic_pressure"] + [s[0] for s in self._spec]
         self.declare_partials(["u_l", "trim_free"], wrt)
-        # d(K u)/d sizing: l rows of the fixed a-set pattern, split by sizing kind
-        rows, cols = fe.sizing_jacobian_pattern()
-        keep = np.isin(rows, l)
-        self._pattern = rows[keep], cols[keep]
-        position = np.full(fe.K_aa.shape[0], -1)
-        position[l] = np.arange(l.size)
-        self._kind = cols[keep] % 4
-        for k, name in enumerate(SIZING):
-            mask = self._kind == k
-            self.declare_partials(
-                "u_l", name, rows=position[rows[keep][mask]], cols=cols[keep][mask] // 4
-            )
+        # d(K u)/d sizing: dense when small (OpenMDAO checks every sparse pattern at set-up),
+        # else the l rows of the fixed a-set pattern, split by sizing kind
+        self._pattern = None
+        if l.size * len(fe.bar_ids) <= DENSE_ENTRIES:
+            self.declare_partials("u_l", list(SIZING))
+        else:
+            rows, cols = fe.sizing_jacobian_pattern()
+            keep = np.isin(rows, l)
+            self._pattern = rows[keep], cols[keep]
+            position = np.full(fe.K_aa.shape[0], -1)
+            position[l] = np.arange(l.size)
+            self._kind = cols[keep] % 4
+            for k, name in enumerate(SIZING):
+                mask = self._kind == k
+                self.declare_partials(
+                    "u_l", name, rows=position[rows[keep][mask]], cols=cols[keep][mask] // 4
+                )
         # R_r has no stiffness term, but trim_free depends on the sizing through u_l inside this
         # component: OpenMDAO's relevance graph only sees declared (output, input) pairs, and
         # without these (zero, dense: n_free rows) blocks it drops trim_free from sizing totals.
@@ -240,6 +247,11 @@ class AeroelasticTrim(om.ImplicitComponent):
                 partials[of, name] = d_x[rows][:, cols]
         u_a = np.zeros(system.M.shape[0], dtype=outputs["u_l"].dtype)
         u_a[system.l] = outputs["u_l"]
+        if self._pattern is None:  # dense: column 4 * bar + kind of the sizing Jacobian
+            dense = system.fe.sizing_jacobian(u_a).toarray()[system.l]
+            for k, name in enumerate(SIZING):
+                partials["u_l", name] = dense[:, k::4]
+            return
         values = system.fe.sizing_jacobian_values(u_a, self._pattern)
         for k, name in enumerate(SIZING):
             partials["u_l", name] = values[self._kind == k]
