@@ -4,7 +4,7 @@ The wing of ``_wings.py`` (rectangular, semi-span 20 ft, chord 6 ft, M 0.7, q 32
 15417 Pa, EI 2.365e7 lbf ft^2, GJ 2.39e6 lbf ft^2) at matched VLM meshes (OAS "panels" = its
 spanwise x chordwise panels of the half wing = our boxes). For each size, every run a cold
 start (new model, problem, set-up: nothing cached), the median of ``--repeats`` runs after a
-warm-up, one BLAS thread:
+warm-up, one BLAS thread, the garbage collector off during a timed run (as ``timeit``):
 
 * aero: rigid analysis (ours: ``RigidAeroPoint``; OAS: ``Geometry`` + ``AeroPoint``);
 * aeroelastic: deck / mesh to converged analysis (ours: deck read, ``FlapSchedulePoint``
@@ -96,15 +96,28 @@ def lu_floor(n):
     return time.perf_counter() - start
 
 
+class _NoGarbageCollection:
+    """Collect before a timed run and keep the collector off during it, as ``timeit`` does:
+    a previous run's garbage, or the other code's objects in the process, are not this
+    run's cost (both codes are timed alike)."""
+
+    def __enter__(self):
+        gc.collect()
+        gc.disable()
+
+    def __exit__(self, *exc):
+        gc.enable()
+
+
 def median_time(func, repeats):
     """Median wall time of ``func()`` over ``repeats`` calls after one warm-up call."""
     func()
     times = []
     for _ in range(repeats):
-        gc.collect()  # a previous run's garbage is not this run's cost
-        start = time.perf_counter()
-        func()
-        times.append(time.perf_counter() - start)
+        with _NoGarbageCollection():
+            start = time.perf_counter()
+            func()
+            times.append(time.perf_counter() - start)
     return float(np.median(times))
 
 
@@ -112,13 +125,14 @@ def median_analysis_and_totals(analysis, totals, repeats):
     """Median (analysis, totals) seconds, each repeat a cold analysis then its totals."""
     runs = []
     for i in range(repeats + 1):  # the first run is the warm-up
-        gc.collect()
-        start = time.perf_counter()
-        problem = analysis()
-        middle = time.perf_counter()
-        totals(problem)
+        with _NoGarbageCollection():
+            start = time.perf_counter()
+            problem = analysis()
+            middle = time.perf_counter()
+            totals(problem)
+            end = time.perf_counter()
         if i:
-            runs.append((middle - start, time.perf_counter() - middle))
+            runs.append((middle - start, end - middle))
     return tuple(float(v) for v in np.median(runs, axis=0))
 
 
