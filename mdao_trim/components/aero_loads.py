@@ -2,6 +2,8 @@
 
 import openmdao.api as om
 
+from mdao_trim.components.partials import declare_linear
+
 
 class StripLoads(om.ExplicitComponent):
     """Strip normal-force coefficients c_n (Eq 15-16) and lift coefficients c_l (z part)."""
@@ -17,8 +19,7 @@ class StripLoads(om.ExplicitComponent):
         self.add_output("c_l", shape=model.n_strips, desc="strip lift coefficient (z part)")
         self._maps = {"c_n": lattice.strip_normal_force.tocsr(), "c_l": lattice.strip_lift.tocsr()}
         for name, matrix in self._maps.items():
-            coo = matrix.tocoo()
-            self.declare_partials(name, "G", rows=coo.row, cols=coo.col, val=coo.data)
+            declare_linear(self, name, "G", matrix)
 
     def compute(self, inputs, outputs):
         for name, matrix in self._maps.items():
@@ -72,12 +73,8 @@ class HingeMoments(om.ExplicitComponent):
         self.add_output("HM", shape=k, units=units.moment, desc="hinge moments")
         self._map = lattice.hinge_moments.tocsr()
         self._scale = 1.0 / lattice.hinge_reference
-        coo = self._map.tocoo()
-        self._coo = coo
-        self.declare_partials(
-            "C_H", "G", rows=coo.row, cols=coo.col, val=coo.data * self._scale[coo.row]
-        )
-        self.declare_partials("HM", "G", rows=coo.row, cols=coo.col)
+        declare_linear(self, "C_H", "G", self._map.multiply(self._scale[:, None]).tocsr())
+        self._per_q = declare_linear(self, "HM", "G", self._map, constant=False)
         self.declare_partials("HM", "dynamic_pressure")
 
     def compute(self, inputs, outputs):
@@ -86,5 +83,5 @@ class HingeMoments(om.ExplicitComponent):
         outputs["HM"] = inputs["dynamic_pressure"][0] * per_q
 
     def compute_partials(self, inputs, partials):
-        partials["HM", "G"] = inputs["dynamic_pressure"][0] * self._coo.data
+        partials["HM", "G"] = inputs["dynamic_pressure"][0] * self._per_q
         partials["HM", "dynamic_pressure"] = (self._map @ inputs["G"])[:, None]

@@ -16,6 +16,7 @@ import numpy as np
 import openmdao.api as om
 import scipy.linalg as sla
 
+from mdao_trim.components.partials import DENSE_ENTRIES
 from mdao_trim.model.trim import CONTROL
 
 # input name and units of each fixed rigid-body trim variable; controls share one vector
@@ -25,8 +26,6 @@ _RIGID_INPUTS = {
     "URDD3": ("load_factor", None),  # deck units, converted by AUNITS
 }
 SIZING = ("EA", "EI1", "EI2", "GJ")
-#: largest sizing-Jacobian block (l-set DOF x bars) declared dense
-DENSE_ENTRIES = 20_000
 
 
 def trim_inputs(system, free, fixed_names=None, twist=True, twist_modes=None):

@@ -1,5 +1,8 @@
 """check_partials of the rigid aerodynamic components (complex step, relative error < 1e-6)."""
 
+import pytest
+
+from mdao_trim.components import partials
 from mdao_trim.components.aero_loads import ForceCoefficients, HingeMoments, StripLoads
 from mdao_trim.components.incidence import BoxIncidence
 from mdao_trim.components.vortex_strength import VortexStrength
@@ -19,7 +22,10 @@ def test_vortex_strength_partials():
     assert_partials(VortexStrength(lattice=lattice), {"incidence": lattice.model.n_boxes})
 
 
-def test_load_partials():
+@pytest.mark.parametrize("dense_entries", [20_000, 0], ids=["dense", "sparse pattern"])
+def test_load_partials(monkeypatch, dense_entries):
+    # both declarations of a linear map (dense when small, else its pattern)
+    monkeypatch.setattr(partials, "DENSE_ENTRIES", dense_entries)
     lattice = small_lattice()
     n = lattice.model.n_boxes
     assert_partials(StripLoads(lattice=lattice), {"G": n})
