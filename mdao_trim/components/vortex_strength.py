@@ -25,15 +25,17 @@ class VortexStrength(om.ImplicitComponent):
         self.add_input("incidence", shape=n, units="rad")
         self.add_output("G", shape=n, units=length, desc="vortex strength / free-stream speed")
         self._lattice = lattice
+        # applied matrix-free below; asked for before the first solve, so the LU keeps it
+        self._aic = lattice.aic
 
     def apply_nonlinear(self, inputs, outputs, residuals):
-        residuals["G"] = self._lattice.aic @ outputs["G"] - inputs["incidence"]
+        residuals["G"] = self._aic @ outputs["G"] - inputs["incidence"]
 
     def solve_nonlinear(self, inputs, outputs):
         outputs["G"] = self._lattice.solve(inputs["incidence"])
 
     def apply_linear(self, inputs, outputs, d_inputs, d_outputs, d_residuals, mode):
-        aic = self._lattice.aic
+        aic = self._aic
         if mode == "fwd":
             if "G" in d_outputs:
                 d_residuals["G"] += aic @ d_outputs["G"]

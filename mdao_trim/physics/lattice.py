@@ -30,12 +30,24 @@ class VortexLattice:
 
     @cached_property
     def aic(self):
-        """Normalwash influence matrix D [1/length] (``D @ G = incidence``)."""
+        """Normalwash influence matrix D [1/length] (``D @ G = incidence``), on demand.
+
+        A component that applies D itself (``VortexStrength``) asks for it before the first
+        solve, so that the factorization keeps it (see `lu`).
+        """
         return vlm.aic_matrix(self.model, self.mach)
 
     @cached_property
     def lu(self):
-        lu, piv = sla.lu_factor(self.aic, check_finite=False)
+        """LU factors of D^T: the C-ordered D read in Fortran order, so LAPACK needs no copy.
+
+        If nothing holds the AIC yet it is built and factored in place (no second n^2 array:
+        half the memory, and no copy, whose fresh pages cost more than the AIC's kernel here);
+        else a copy is factored and ``aic`` is kept.
+        """
+        kept = "aic" in self.__dict__
+        matrix = self.aic if kept else vlm.aic_matrix(self.model, self.mach)
+        lu, piv = sla.lu_factor(matrix.T, overwrite_a=not kept, check_finite=False)
         pivots = np.abs(np.diag(lu))  # the U diagonal: cheap, unlike a pass over the AIC
         if pivots.min() <= 1e-13 * pivots.max():
             raise ValueError(
@@ -46,7 +58,8 @@ class VortexLattice:
 
     def solve(self, incidence, transpose=False):
         """Vortex strength per unit speed G [length] for the incidence [rad] (or the adjoint)."""
-        return sla.lu_solve(self.lu, incidence, trans=1 if transpose else 0, check_finite=False)
+        # the factors are of D^T: D G = incidence is the transposed solve
+        return sla.lu_solve(self.lu, incidence, trans=0 if transpose else 1, check_finite=False)
 
     @cached_property
     def alpha_incidence(self):
