@@ -126,6 +126,13 @@ def test_case_control_selecting_a_missing_trim(tmp_path):
         read_deck(path)
 
 
+def test_case_control_selecting_applied_loads(tmp_path):
+    path = small_deck(tmp_path)
+    path.write_text(path.read_text().replace("TRIM = 1", "TRIM = 1\n  LOAD = 7"))
+    with pytest.raises(ValueError, match="selects LOAD = 7: applied static loads in a SOL 144"):
+        read_deck(path)
+
+
 def test_small_deck(tmp_path):
     aero, splines, (case,) = read_small(tmp_path)
     assert aero.n_boxes == 4 and aero.control("FLAP").box_ids == (1002, 1004)

@@ -69,6 +69,12 @@ def _selection(bdf_model, subcase_id, subcase, path):
     trim_id = get("TRIM")
     if trim_id is None:
         raise ValueError(f"{path.name}: subcase {subcase_id} selects no TRIM")
+    if get("LOAD") is not None:
+        # NASTRAN adds them to the trim equations; ignoring them would be a silent wrong answer
+        raise ValueError(
+            f"{path.name}: subcase {subcase_id} selects LOAD = {get('LOAD')}: applied static "
+            "loads in a SOL 144 trim are not supported; remove the LOAD selection"
+        )
     checks = (
         ("TRIM", trim_id, bdf_model.trims),
         ("SPC", get("SPC"), {**bdf_model.spcs, **bdf_model.spcadds}),
