@@ -200,7 +200,7 @@ class AeroelasticTrim(om.ImplicitComponent):
 
     def _k_ll(self, inputs):
         l = self._system.l
-        return self._system.fe.stiffness_aa(self._sizing(inputs)).toarray()[np.ix_(l, l)]
+        return self._system.fe.stiffness_aa(self._sizing(inputs), dense=True)[np.ix_(l, l)]
 
     def _state_jacobian(self, inputs):
         """d R / d [u_l, x_f], dense."""
@@ -247,7 +247,7 @@ class AeroelasticTrim(om.ImplicitComponent):
         u_a = np.zeros(system.M.shape[0], dtype=outputs["u_l"].dtype)
         u_a[system.l] = outputs["u_l"]
         if self._pattern is None:  # dense: column 4 * bar + kind of the sizing Jacobian
-            dense = system.fe.sizing_jacobian(u_a).toarray()[system.l]
+            dense = system.fe.sizing_jacobian(u_a, dense=True)[system.l]
             for k, name in enumerate(SIZING):
                 partials["u_l", name] = dense[:, k::4]
             return

@@ -11,6 +11,7 @@ dense (the a-set is solved dense downstream) and stored sparse.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 import scipy.sparse as sp
@@ -71,28 +72,37 @@ class FEModel:
     unit: np.ndarray
     edofs: np.ndarray
 
-    def stiffness_aa(self, sizing: np.ndarray) -> sp.csc_matrix:
+    @cached_property
+    def _t_ga_dense(self) -> np.ndarray:
+        return self.T_ga.toarray()
+
+    def stiffness_aa(self, sizing: np.ndarray, dense: bool = False):
         """a-set stiffness for new sizing variables (n_bar, 4); the sets stay as built.
 
         K is linear in the sizing, so ``stiffness_aa(w)`` is also the directional derivative
-        sum_ek w_ek dK_aa/ds_ek for any weights w.
+        sum_ek w_ek dK_aa/ds_ek for any weights w. Sparse (csc), or an ndarray if ``dense``.
         """
         k_gg = _assemble_k(self.unit, self.edofs, sizing, self.K_gg.shape[0])
-        return sp.csc_matrix(self.T_ga.T @ (k_gg @ self.T_ga.toarray()))
+        k_aa = self._t_ga_dense.T @ (k_gg @ self._t_ga_dense)
+        return k_aa if dense else sp.csc_matrix(k_aa)
 
-    def sizing_jacobian(self, u_a: np.ndarray) -> sp.csr_matrix:
-        """d(K_aa u_a)/d sizing, sparse (n_a, 4 n_bar); column 4 * bar_index + k.
+    def sizing_jacobian(self, u_a: np.ndarray, dense: bool = False):
+        """d(K_aa u_a)/d sizing, (n_a, 4 n_bar); column 4 * bar_index + k.
 
         Column (e, k) is ``T_ga^T K_unit[e, k] T_ga u_a``: exact, since K is linear in sizing.
+        Sparse (csr), or an ndarray if ``dense``.
         """
         u_e = (self.T_ga @ u_a)[self.edofs]
         f = np.einsum("ekij,ej->eki", self.unit, u_e)
         n_bar = len(self.bar_ids)
         rows = np.repeat(self.edofs[:, None, :], 4, axis=1)
         cols = np.broadcast_to(np.arange(4 * n_bar).reshape(n_bar, 4, 1), rows.shape)
-        g = sp.csr_matrix(
-            (f.ravel(), (rows.ravel(), cols.ravel())), shape=(self.K_gg.shape[0], 4 * n_bar)
-        )
+        shape = (self.K_gg.shape[0], 4 * n_bar)
+        if dense:
+            g = np.zeros(shape, dtype=f.dtype)
+            np.add.at(g, (rows.ravel(), cols.ravel()), f.ravel())
+            return self._t_ga_dense.T @ g
+        g = sp.csr_matrix((f.ravel(), (rows.ravel(), cols.ravel())), shape=shape)
         return (self.T_ga.T @ g).tocsr()
 
     def sizing_jacobian_pattern(self) -> tuple[np.ndarray, np.ndarray]:

@@ -110,6 +110,11 @@ def test_sizing_jacobian_is_exact_and_vjp_matches(goland):
     dense[rows, cols] = fem.sizing_jacobian_values(u, (rows, cols))
     assert np.array_equal(dense, jac.toarray())
     assert len(set(zip(rows, cols, strict=True))) == len(rows)
+    # the dense forms equal the sparse ones
+    dense_jac, scale = fem.sizing_jacobian(u, dense=True), abs(jac).max()
+    np.testing.assert_allclose(dense_jac, jac.toarray(), atol=1e-14 * scale)
+    k = fem.stiffness_aa(fem.sizing)
+    np.testing.assert_array_equal(fem.stiffness_aa(fem.sizing, dense=True), k.toarray())
 
 
 def test_goland_weight_check(goland, goland_reference):
