@@ -32,6 +32,7 @@ from compare_oas import (  # noqa: E402
     lu_floor,
     median_analysis_and_totals,
     ours_aeroelastic,
+    ours_read,
     ours_totals,
 )
 
@@ -43,10 +44,10 @@ K_SHAPE = (200, 10)  # strips x chordwise boxes of the k sweep: every k above di
 def run(deck, repeats):
     """Median seconds of analysis + totals, and the tracemalloc peak [MB] of one run."""
     analysis, totals = median_analysis_and_totals(
-        lambda: ours_aeroelastic(deck), ours_totals, repeats
+        lambda: ours_aeroelastic(ours_read(deck)), ours_totals, repeats
     )
     tracemalloc.start()
-    ours_totals(ours_aeroelastic(deck))
+    ours_totals(ours_aeroelastic(ours_read(deck)))
     peak = tracemalloc.get_traced_memory()[1] / 2**20
     tracemalloc.stop()
     return analysis + totals, peak

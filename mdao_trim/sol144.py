@@ -39,8 +39,13 @@ class Sol144Case:
     @classmethod
     def from_deck(cls, path, units=None, trim_id=None):
         deck = read_deck(path) if units is None else read_deck(path, units=units)
+        return cls.from_parsed(deck, trim_id)
+
+    @classmethod
+    def from_parsed(cls, deck, trim_id=None):
+        """The case of a `read_deck` result: its first subcase's TRIM, or ``trim_id``."""
         if not deck.trim_cases:
-            raise ValueError(f"{path}: the deck has no TRIM card")
+            raise ValueError(f"{deck.path}: the deck has no TRIM card")
         trim_id = deck.subcases[0].trim_id if trim_id is None else trim_id
         return cls(deck, deck.trim_case(trim_id))
 

@@ -31,7 +31,8 @@ def test_compare_ours_and_floor_at_the_smallest_size(tmp_path, capsys):
     compare_oas.main(argv)
     (row,) = json.loads(out.read_text())["rows"]
     assert row["boxes"] == 100 and row["oas_totals_s"] is None
-    assert all(row[k] > 0 for k in ("ours_aero_s", "ours_aeroelastic_s", "floor_lu_s"))
+    timed = ("ours_aero_s", "ours_read_s", "ours_aeroelastic_s", "floor_lu_s")
+    assert all(row[k] > 0 for k in timed)
     assert "el+tot/LU" in capsys.readouterr().out
 
 
