@@ -5,8 +5,7 @@ EI 2.365e7 lbf ft^2, GJ 2.39e6 lbf ft^2, M 0.7, q 322 psf, a half model (AEROS S
 deck has a beam of ``N_BARS`` CBARs with RBE2 leading- and trailing-edge arms as in the Goland
 deck, an IPS spline and ``n_flaps`` trailing-edge flaps on the aft 20 % chord. The root is
 held in every DOF but plunge, which is the SUPORT: a 1 g trim (URDD3 = 1, inertia relief)
-with ANGLEA FREE and the flaps FIXED (a model with no SUPORT and no FREE variable does not fit
-``AeroelasticPoint``, whose trim state would be empty).
+with ANGLEA FREE and the flaps FIXED: trimmed elastic loads, the question both codes answer.
 """
 
 import os

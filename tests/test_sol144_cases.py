@@ -13,9 +13,11 @@ shows the exact cards it changes.
 from pathlib import Path
 
 import numpy as np
+import openmdao.api as om
 import pytest
 from pyNastran.bdf.field_writer_8 import print_card_8
 
+from mdao_trim.groups.aeroelastic_point import AeroelasticPoint
 from mdao_trim.model.nastran import read_deck
 from mdao_trim.physics import vlm
 from mdao_trim.sol144 import Sol144Case
@@ -150,6 +152,24 @@ def test_cantilever_trim_with_every_variable_fixed(cantilever):
     )
     assert np.abs(u).max() > 0.0
     assert all(v["status"] == "FIXED" for v in cantilever.trim_variables())
+
+
+def test_cantilever_as_an_openmdao_point(cantilever):
+    """Nothing FREE and no SUPORT: u_l is the point's only state (no trim_free), its loads are
+    the kernels' and its totals (adjoint, complex step reference) hold."""
+    problem = om.Problem(AeroelasticPoint(case=cantilever), reports=False)
+    problem.setup(force_alloc_complex=True)
+    problem.run_model()
+    outputs = [name for name, _ in problem.model.list_outputs(out_stream=None)]
+    assert "trim.u_l" in outputs and not [n for n in outputs if n.endswith("trim_free")]
+    expected = cantilever.system.strengths(*cantilever.trimmed)
+    assert np.abs(problem["G"] - expected).max() <= 1e-10 * np.abs(expected).max()
+    data = problem.check_totals(
+        of=["CL", "HM"], wrt=["flap_rotations", "EI1"], method="cs", out_stream=None
+    )
+    for key, result in data.items():
+        error = np.linalg.norm(result["J_rev"] - result["J_fd"])
+        assert error <= 1e-8 * np.linalg.norm(result["J_fd"]), key
 
 
 def test_clamped_trim_by_lift_and_moment_balance_equals_the_supported_trim(tmp_path):

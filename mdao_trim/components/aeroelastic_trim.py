@@ -115,7 +115,8 @@ class AeroelasticTrim(om.ImplicitComponent):
     -------
     system : StaticAeroelastic
     free : list of str
-        FREE trim variables, as many as SUPORT DOF; output ``trim_free`` in this order.
+        FREE trim variables, as many as SUPORT DOF; output ``trim_free`` in this order. None
+        on a clamped model with every trim variable fixed: then ``u_l`` is the only state.
     fixed_names : list of str, optional
         Fixed trim variables that are inputs (see `trim_inputs`); default all the others.
     twist : bool
@@ -148,20 +149,23 @@ class AeroelasticTrim(om.ImplicitComponent):
         md_acc = system.M @ d @ acc  # inertial load per unit trim variable
         self._x0 = np.vstack([md_acc[l], -d.T @ md_acc])
 
+        # a clamped model with every trim variable fixed has no trim_free: u_l is the state
+        self._states = ["u_l", "trim_free"] if free else ["u_l"]
         self.add_output("u_l", np.zeros(l.size), desc="l-set deformation (deck length, rad)")
-        self.add_output(
-            "trim_free",
-            np.zeros(len(free)),
-            units=free_units(system, free),
-            desc=f"FREE trim variables {free}",
-        )
+        if free:
+            self.add_output(
+                "trim_free",
+                np.zeros(len(free)),
+                units=free_units(system, free),
+                desc=f"FREE trim variables {free}",
+            )
         add_fixed_inputs(self, self._spec)
         self.add_input("dynamic_pressure", 1.0, units=units.pressure)
         for k, name in enumerate(SIZING):
             unit = units.force if k == 0 else f"{units.force}*{units.length}**2"
             self.add_input(name, fe.sizing[:, k], units=unit, desc=f"{name} of each bar")
-        wrt = ["u_l", "trim_free", "dynamic_pressure"] + [s[0] for s in self._spec]
-        self.declare_partials(["u_l", "trim_free"], wrt)
+        wrt = self._states + ["dynamic_pressure"] + [s[0] for s in self._spec]
+        self.declare_partials(self._states, wrt)
         # d(K u)/d sizing: dense when small (OpenMDAO checks every sparse pattern at set-up),
         # else the l rows of the fixed a-set pattern, split by sizing kind
         self._pattern = None
@@ -182,7 +186,8 @@ class AeroelasticTrim(om.ImplicitComponent):
         # R_r has no stiffness term, but trim_free depends on the sizing through u_l inside this
         # component: OpenMDAO's relevance graph only sees declared (output, input) pairs, and
         # without these (zero, dense: n_free rows) blocks it drops trim_free from sizing totals.
-        self.declare_partials("trim_free", list(SIZING))
+        if free:
+            self.declare_partials("trim_free", list(SIZING))
         self._system = system
         self._factor_key = None
 
@@ -191,12 +196,24 @@ class AeroelasticTrim(om.ImplicitComponent):
 
     def _x(self, inputs, outputs):
         """Extended trim vector with the free entries from the outputs."""
-        values = [inputs[s[0]] for s in self._spec] + [outputs["trim_free"]]
-        x = np.zeros(self._n_x, dtype=np.result_type(*values))
+        free = [outputs["trim_free"]] if self._free else []
+        values = [inputs[s[0]] for s in self._spec] + free
+        x = np.zeros(self._n_x, dtype=np.result_type(float, *values))
         for name, cols, _, _ in self._spec:
             x[cols] = inputs[name]
-        x[self._free] = outputs["trim_free"]
+        if self._free:
+            x[self._free] = outputs["trim_free"]
         return x
+
+    def _join(self, vector):
+        """[u_l; trim_free] of a vector of the states (outputs, residuals or their seeds)."""
+        return np.concatenate([vector[name] for name in self._states])
+
+    def _split(self, values, vector):
+        """Write [u_l; trim_free] ``values`` into ``vector``."""
+        vector["u_l"] = values[: self._n_l]
+        if self._free:
+            vector["trim_free"] = values[self._n_l :]
 
     def _k_ll(self, inputs):
         l = self._system.l
@@ -214,7 +231,7 @@ class AeroelasticTrim(om.ImplicitComponent):
         q, u, x = inputs["dynamic_pressure"][0], outputs["u_l"], self._x(inputs, outputs)
         r = q * (self._u1 @ u + self._x1 @ x) + self._x0 @ x
         r[: self._n_l] += self._k_ll(inputs) @ u
-        residuals["u_l"], residuals["trim_free"] = r[: self._n_l], r[self._n_l :]
+        self._split(r, residuals)
 
     def _factor(self, inputs):
         """State Jacobian and its LU, kept while q and the sizing do not change (the solve and
@@ -226,11 +243,11 @@ class AeroelasticTrim(om.ImplicitComponent):
         return self._jac
 
     def solve_nonlinear(self, inputs, outputs):
-        outputs["trim_free"] = 0.0  # x then holds the fixed values only
+        if self._free:
+            outputs["trim_free"] = 0.0  # x then holds the fixed values only
         q, x = inputs["dynamic_pressure"][0], self._x(inputs, outputs)
         self._factor(inputs)
-        states = sla.lu_solve(self._lu, -(q * self._x1 + self._x0) @ x)
-        outputs["u_l"], outputs["trim_free"] = states[: self._n_l], states[self._n_l :]
+        self._split(sla.lu_solve(self._lu, -(q * self._x1 + self._x0) @ x), outputs)
 
     def linearize(self, inputs, outputs, partials):
         n_l, q, system = self._n_l, inputs["dynamic_pressure"][0], self._system
@@ -238,9 +255,10 @@ class AeroelasticTrim(om.ImplicitComponent):
         x = self._x(inputs, outputs)
         d_q = self._u1 @ outputs["u_l"] + self._x1 @ x
         d_x = q * self._x1 + self._x0
-        for of, rows in (("u_l", slice(0, n_l)), ("trim_free", slice(n_l, None))):
+        for of, rows in zip(self._states, (slice(0, n_l), slice(n_l, None)), strict=False):
             partials[of, "u_l"] = jac[rows, :n_l]
-            partials[of, "trim_free"] = jac[rows, n_l:]
+            if self._free:
+                partials[of, "trim_free"] = jac[rows, n_l:]
             partials[of, "dynamic_pressure"] = d_q[rows, None]
             for name, cols, _, _ in self._spec:
                 partials[of, name] = d_x[rows][:, cols]
@@ -256,10 +274,7 @@ class AeroelasticTrim(om.ImplicitComponent):
             partials["u_l", name] = values[self._kind == k]
 
     def solve_linear(self, d_outputs, d_residuals, mode):
-        n_l = self._n_l
         if mode == "fwd":
-            states = sla.lu_solve(self._lu, np.r_[d_residuals["u_l"], d_residuals["trim_free"]])
-            d_outputs["u_l"], d_outputs["trim_free"] = states[:n_l], states[n_l:]
+            self._split(sla.lu_solve(self._lu, self._join(d_residuals)), d_outputs)
         else:
-            adjoint = sla.lu_solve(self._lu, np.r_[d_outputs["u_l"], d_outputs["trim_free"]], 1)
-            d_residuals["u_l"], d_residuals["trim_free"] = adjoint[:n_l], adjoint[n_l:]
+            self._split(sla.lu_solve(self._lu, self._join(d_outputs), 1), d_residuals)

@@ -24,6 +24,7 @@ class ElasticStrength(om.ExplicitComponent):
     -------
     system : StaticAeroelastic
     free : list of str
+        May be empty (a clamped model at fixed trim: no ``trim_free`` input).
     fixed_names : list of str, optional
     twist : bool
     twist_modes : ndarray (n_strips, m), optional
@@ -42,12 +43,13 @@ class ElasticStrength(om.ExplicitComponent):
         self._g_u = system.G_u[:, system.l]
         self._g_x = g_x
         self.add_input("u_l", np.zeros(system.l.size), desc="l-set deformation (length, rad)")
-        self.add_input(
-            "trim_free",
-            np.zeros(len(free)),
-            units=free_units(system, free),
-            desc=f"FREE trim variables {free}",
-        )
+        if free:  # none on a clamped model with every trim variable fixed
+            self.add_input(
+                "trim_free",
+                np.zeros(len(free)),
+                units=free_units(system, free),
+                desc=f"FREE trim variables {free}",
+            )
         add_fixed_inputs(self, self._spec)
         self.add_output(
             "G",
@@ -56,13 +58,16 @@ class ElasticStrength(om.ExplicitComponent):
             desc="vortex strength / free-stream speed",
         )
         self.declare_partials("G", "u_l", val=self._g_u)
-        self.declare_partials("G", "trim_free", val=g_x[:, self._free])
+        if free:
+            self.declare_partials("G", "trim_free", val=g_x[:, self._free])
         for name, cols, _, _ in self._spec:
             if np.any(g_x[:, cols]):  # acceleration columns carry no aerodynamic load
                 self.declare_partials("G", name, val=g_x[:, cols])
 
     def compute(self, inputs, outputs):
-        g = self._g_u @ inputs["u_l"] + self._g_x[:, self._free] @ inputs["trim_free"]
+        g = self._g_u @ inputs["u_l"]
+        if self._free:
+            g = g + self._g_x[:, self._free] @ inputs["trim_free"]
         for name, cols, _, _ in self._spec:
             g = g + self._g_x[:, cols] @ inputs[name]
         outputs["G"] = g

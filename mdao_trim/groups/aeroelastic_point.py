@@ -16,8 +16,8 @@ class AeroelasticPoint(om.Group):
     ``dynamic_pressure`` [force/length**2] and the bar sizing ``EA`` [force], ``EI1``,
     ``EI2``, ``GJ`` [force*length**2] (rows of ``fe.bar_ids``).
     Promoted outputs: ``trim_free`` (the FREE variables, ``case.trim_case.free_names``, e.g.
-    ELEV and ANGLEA [rad]), ``u_l``, ``G``, ``c_n``, ``c_l``, ``CL``, ``CM``, ``C_H`` and
-    ``HM`` (every control surface of the aero model).
+    ELEV and ANGLEA [rad]; absent on a clamped model at fixed trim), ``u_l``, ``G``, ``c_n``,
+    ``c_l``, ``CL``, ``CM``, ``C_H`` and ``HM`` (every control surface of the aero model).
 
     Options
     -------
