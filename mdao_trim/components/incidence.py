@@ -3,6 +3,8 @@
 import numpy as np
 import openmdao.api as om
 
+from mdao_trim.components.partials import declare_linear
+
 
 class BoxIncidence(om.ExplicitComponent):
     """Incidence of every box: alpha, flap rotations and strip twist (Eq 17).
@@ -44,9 +46,8 @@ class BoxIncidence(om.ExplicitComponent):
             ("flap_rotations", lattice.control_incidence),
             ("twist", lattice.twist_incidence),
         ):
-            coo = matrix.tocoo()
-            if coo.nnz:
-                self.declare_partials("incidence", name, rows=coo.row, cols=coo.col, val=coo.data)
+            if matrix.nnz:
+                declare_linear(self, "incidence", name, matrix)
         self._lattice = lattice
 
     def compute(self, inputs, outputs):
