@@ -13,13 +13,21 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 SCRIPT = ROOT / "run_scripts" / "multipoint_goland.py"
-MISSING = "MPI not installed: run the project's MPI setup step (see README)"
 
 
-def _mpi_ready():
-    # OpenMDAO's ParallelGroup under MPI also needs petsc4py (PETScVector)
-    modules = ("mpi4py", "petsc4py")
-    return shutil.which("mpirun") and all(importlib.util.find_spec(m) for m in modules)
+def _missing_mpi():
+    """The parts of the optional MPI stack that are absent (OpenMDAO's ParallelGroup under MPI
+    needs petsc4py as well as mpi4py)."""
+    missing = [] if shutil.which("mpirun") else ["mpirun"]
+    return missing + [m for m in ("mpi4py", "petsc4py") if importlib.util.find_spec(m) is None]
+
+
+#: one BLAS thread per process in both runs: a threaded BLAS sums in an order that depends on
+#: its thread count, which differs between a lone process and two MPI ranks on two cores, and
+#: the flat cruise optimum then ends 1e-5 deg apart; with one thread the runs agree bitwise
+ONE_BLAS_THREAD = {
+    name: "1" for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+}
 
 
 def _mpi_environment(environ):
@@ -28,7 +36,7 @@ def _mpi_environment(environ):
     The test configuration sets OPENMDAO_USE_MPI=0 so that serial tests do not initialise
     MPI (an MPI singleton parent makes ``mpirun`` exit 1 without a message).
     """
-    env = {k: v for k, v in environ.items() if k != "OPENMDAO_USE_MPI"}
+    env = {k: v for k, v in environ.items() if k != "OPENMDAO_USE_MPI"} | ONE_BLAS_THREAD
     if os.geteuid() == 0:  # containers and CI run as root; Open MPI refuses unless told
         env |= {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1"}
     return env
@@ -36,12 +44,18 @@ def _mpi_environment(environ):
 
 @pytest.mark.verification
 def test_mpi_equals_serial(tmp_path):
-    if not _mpi_ready():
+    missing = _missing_mpi()
+    if missing:
+        reason = (
+            f"MPI is optional and not installed here ({', '.join(missing)} missing): "
+            "pip install -e '.[mpi]' && bash .ci/setup_mpi_ipopt.sh (README, Sizing)"
+        )
         if os.environ.get("MDAO_TRIM_REQUIRE_MPI"):  # CI ran the setup step: MPI must be there
-            pytest.fail(MISSING)
-        pytest.skip(MISSING)
+            pytest.fail(reason)
+        pytest.skip(reason)
     serial, parallel = tmp_path / "serial.json", tmp_path / "mpi.json"
-    subprocess.run([sys.executable, str(SCRIPT), "--json", str(serial)], check=True)
+    serial_env = os.environ | ONE_BLAS_THREAD
+    subprocess.run([sys.executable, str(SCRIPT), "--json", str(serial)], check=True, env=serial_env)
     mpirun = ["mpirun", "--oversubscribe", "-n", "2"]
     run = subprocess.run(
         mpirun + [sys.executable, str(SCRIPT), "--json", str(parallel)],
