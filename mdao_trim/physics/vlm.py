@@ -233,13 +233,22 @@ def box_set_moment_matrix(model, box_indices, origin, axis):
 
     Right-hand rule about the unit ``axis``; each box force acts at its force point.
     """
-    axis = np.asarray(axis, dtype=float)
-    axis = axis / np.linalg.norm(axis)
-    row = np.zeros(model.n_boxes)
     boxes = np.asarray(box_indices, dtype=int)
-    arms = np.cross(model.force_point[boxes] - np.asarray(origin, float), model.normal[boxes])
-    row[boxes] = (arms @ axis) * box_load_factors(model)[boxes]
+    row = np.zeros(model.n_boxes)
+    row[boxes] = _box_moments(model, boxes, origin, axis)
     return row
+
+
+def _box_moments(model, boxes, origins, axes):
+    """Moment of each box's force per q per unit G about its axis through its origin.
+
+    ``origins`` and ``axes`` are (3,) for all the boxes or (n, 3), one per box; axes need not
+    be unit vectors.
+    """
+    axes = np.broadcast_to(np.asarray(axes, dtype=float), (boxes.size, 3))
+    axes = axes / np.linalg.norm(axes, axis=1, keepdims=True)
+    arms = np.cross(model.force_point[boxes] - np.asarray(origins, float), model.normal[boxes])
+    return np.einsum("ij,ij->i", arms, axes) * box_load_factors(model)[boxes]
 
 
 def coefficient_matrix(model):
@@ -277,10 +286,8 @@ def hinge_moment_matrix(model):
     cols = np.concatenate(boxes)
     origin = np.array([c.hinge_origin for c in model.controls], dtype=float)
     axis = np.array([c.hinge_axis for c in model.controls], dtype=float)
-    axis /= np.linalg.norm(axis, axis=1, keepdims=True)
-    # all surfaces at once: box_set_moment_matrix of each surface's boxes about its hinge
-    arms = np.cross(model.force_point[cols] - origin[rows], model.normal[cols])
-    values = np.einsum("ij,ij->i", arms, axis[rows]) * box_load_factors(model)[cols]
+    # all surfaces at once, each box about its own surface's hinge
+    values = _box_moments(model, cols, origin[rows], axis[rows])
     matrix = sp.csr_matrix((values, (rows, cols)), shape=shape)
     matrix.eliminate_zeros()
     return matrix
