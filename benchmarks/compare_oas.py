@@ -15,6 +15,11 @@ warm-up, one BLAS thread, the garbage collector off during a timed run (as ``tim
 * totals: ``compute_totals`` of CL, CD and a structural output (ours: WRBM; OAS: the KS
   failure) w.r.t. 20 shape variables (ours: the flap rotations; OAS: ``twist_cp``) and 10
   sizing variables (ours: EI1 of the 10 bars; OAS: ``thickness_cp``);
+* loop: the use a sizing or study loop repeats, one more design point of a problem set up
+  once (parsed model, operators, set-up reused; nothing rebuilt that the design does not
+  change): new shape and sizing variables (ours: flaps +-0.05 rad, EI1 x U(0.9, 1.1); OAS:
+  twist_cp +-3 deg, thickness_cp x U(0.9, 1.1); one seeded sequence), ``run_model`` and the
+  same totals; OAS warm-starts its coupled solve from the previous point, as in a loop;
 * floor: one bare ``scipy.linalg.lu_factor`` of a random matrix of the AIC's size.
 
 OAS is geometrically nonlinear (its coupled solve iterates) and we are linear by design, as
@@ -47,7 +52,9 @@ import openmdao.api as om  # noqa: E402
 import scipy.linalg as sla  # noqa: E402
 from _wings import (  # noqa: E402
     MACH,
+    N_BARS,
     Q_PSF,
+    WALL,
     oas_aero_problem,
     oas_aerostruct_problem,
     rectangular_wing,
@@ -62,7 +69,8 @@ from mdao_trim.sol144 import Sol144Case  # noqa: E402
 SIZES = (100, 160, 320, 640, 1000, 2000, 4000)
 CD0 = 6.1e-3  # section profile drag; cd2 = 0.38 cd0 as in the paper (Eq 39)
 KEYS = ("ours_aero_s", "oas_aero_s", "ours_read_s", "ours_aeroelastic_s", "oas_aeroelastic_s")
-KEYS += ("ours_totals_s", "oas_totals_s", "floor_lu_s")
+KEYS += ("ours_totals_s", "oas_totals_s", "ours_loop_s", "oas_loop_s", "floor_lu_s")
+FLAP_RAD, TWIST_DEG, SIZING_SPREAD = 0.05, 3.0, 0.1  # the loop's design changes
 
 
 def ours_aero(n_boxes):
@@ -95,6 +103,15 @@ def ours_aeroelastic(deck):
 
 def ours_totals(problem):
     return problem.compute_totals(["CL", "CD", "WRBM"], ["flap_rotations", "EI1"])
+
+
+def ours_new_design(problem, rng):
+    """A loop's next design: flap rotations and the bars' EI1 (the flaps alone would leave
+    the stiffness factorization as it is)."""
+    flaps = problem.get_val("flap_rotations")
+    problem.set_val("flap_rotations", rng.uniform(-FLAP_RAD, FLAP_RAD, flaps.shape))
+    ei1 = problem.model.options["case"].fe.sizing[:, 1]
+    problem.set_val("EI1", ei1 * rng.uniform(1 - SIZING_SPREAD, 1 + SIZING_SPREAD, ei1.shape))
 
 
 def lu_floor(n):
@@ -149,6 +166,19 @@ def median_analysis_and_totals(analysis, totals, repeats, prepare=None):
     return tuple(float(v) for v in np.median(runs, axis=0))
 
 
+def median_loop(problem, new_design, totals, repeats):
+    """Median (analysis, totals) seconds of one more design point of the set-up ``problem``:
+    ``new_design(problem, rng)``, ``run_model`` and ``totals`` (after a warm-up point)."""
+    rng = np.random.default_rng(0)
+
+    def analysis():
+        new_design(problem, rng)
+        problem.run_model()
+        return problem
+
+    return median_analysis_and_totals(analysis, totals, repeats)
+
+
 def measure_ours(n_boxes, repeats, directory):
     deck = write_wing_deck(directory, n_boxes)
     boxes = rectangular_wing(n_boxes).n_boxes
@@ -157,23 +187,37 @@ def measure_ours(n_boxes, repeats, directory):
     aeroelastic, totals = median_analysis_and_totals(
         ours_aeroelastic, ours_totals, repeats, prepare=lambda: ours_read(deck)
     )
+    loop = median_loop(ours_aeroelastic(ours_read(deck)), ours_new_design, ours_totals, repeats)
     floor = float(np.median([lu_floor(boxes) for _ in range(repeats + 1)][1:]))
     return boxes, {
         "ours_aero_s": aero,
         "ours_read_s": read,
         "ours_aeroelastic_s": aeroelastic,
         "ours_totals_s": totals,
+        "ours_loop_s": sum(loop),
         "floor_lu_s": floor,
     }
 
 
+OAS_KEYS = ("oas_aero_s", "oas_aeroelastic_s", "oas_totals_s", "oas_loop_s")
+
+
+def oas_new_design(problem, rng):
+    """A loop's next OAS design: twist_cp and the spar's thickness_cp."""
+    twist = problem.get_val("wing.twist_cp")
+    problem.set_val("wing.twist_cp", rng.uniform(-TWIST_DEG, TWIST_DEG, twist.shape))
+    thickness = np.full(N_BARS, WALL)
+    spread = rng.uniform(1 - SIZING_SPREAD, 1 + SIZING_SPREAD, thickness.shape)
+    problem.set_val("wing.thickness_cp", thickness * spread)
+
+
 def measure_oas(n_boxes, repeats, direct):
     """OAS times of the faster coupled-solver set-up (LinearBlockGS, and DirectSolver when
-    ``direct``); None values when OpenAeroStruct is not installed."""
+    ``direct``), cold and in a loop; None values when OpenAeroStruct is not installed."""
     try:
         import openaerostruct  # noqa: F401
     except ImportError:
-        return dict.fromkeys(("oas_aero_s", "oas_aeroelastic_s", "oas_totals_s"))
+        return dict.fromkeys(OAS_KEYS)
 
     def aero():
         oas_aero_problem(n_boxes).run_model()
@@ -188,45 +232,55 @@ def measure_oas(n_boxes, repeats, direct):
         return problem.compute_totals(of, ["wing.twist_cp", "wing.thickness_cp"])
 
     setups = [False, True] if direct else [False]
-    timed = [median_analysis_and_totals(lambda d=d: analysis(d), totals, repeats) for d in setups]
-    best = min(timed, key=sum)
+    cold = [median_analysis_and_totals(lambda d=d: analysis(d), totals, repeats) for d in setups]
+    loop = [median_loop(analysis(d), oas_new_design, totals, repeats) for d in setups]
+    names = ("lbgs", "direct")
     return {
         "oas_aero_s": median_time(aero, repeats),
-        "oas_aeroelastic_s": best[0],
-        "oas_totals_s": best[1],
-        "oas_setups": {name: list(t) for name, t in zip(("lbgs", "direct"), timed, strict=False)},
+        "oas_aeroelastic_s": min(cold, key=sum)[0],
+        "oas_totals_s": min(cold, key=sum)[1],
+        "oas_loop_s": min(sum(t) for t in loop),
+        "oas_setups": {n: list(c) + list(t) for n, c, t in zip(names, cold, loop, strict=False)},
     }
 
 
 def _fmt(value, ratio=False):
     if value is None:
         return f"{'-':>8}"
-    return f"{value:8.1f}" if ratio else f"{value:8.3f}"
+    return f"{value:8.0f}" if ratio and value >= 10 else f"{value:8.3g}"
+
+
+def speed_ups(row):
+    """(OAS / ours cold, OAS / ours in a loop, aero OAS / ours): None without OAS."""
+    if row["oas_aeroelastic_s"] is None:
+        return None, None, None
+    cold = (row["oas_aeroelastic_s"] + row["oas_totals_s"]) / (
+        row["ours_aeroelastic_s"] + row["ours_totals_s"]
+    )
+    return cold, row["oas_loop_s"] / row["ours_loop_s"], row["oas_aero_s"] / row["ours_aero_s"]
 
 
 def print_table(rows):
-    print("Rectangular Goland-like wing, M 0.7, q 322 psf; median s, cold starts, 1 BLAS thread")
+    print("Rectangular Goland-like wing, M 0.7, q 322 psf; median s, 1 BLAS thread")
     print("OAS: geometrically nonlinear, iterated coupling; ours: linear by design (the paper's")
-    print("point). Both give elastic loads and their derivatives. 'elastic+tot' = aeroelastic")
-    print("analysis (model to converged trim) + totals; ours from the parsed deck, its parsing")
-    print("('read') apart; OAS = the faster of its LinearBlockGS / DirectSolver set-ups.")
+    print("point). Both give elastic loads and their derivatives. 'elastic' = aeroelastic")
+    print("analysis, cold (model to converged trim; ours from the parsed deck, its parsing")
+    print("('read') apart); 'totals' its totals; 'loop' = analysis + totals of one more design")
+    print("point of a set-up problem; OAS = the faster of its LinearBlockGS / DirectSolver.")
     head = ("boxes", "aero", "OAS aero", "read", "elastic", "OAS el.", "totals", "OAS tot")
-    head += ("LU", "el+tot/OAS", "el+tot/LU", "aero/OAS", "aero/LU")
-    print(" ".join(f"{h:>8}" if i < 9 else f"{h:>10}" for i, h in enumerate(head)))
+    head += ("loop", "OAS loop", "LU", "OAS/cold", "OAS/loop", "OAS/aero", "el+tot/LU")
+    print(" ".join(f"{h:>8}" for h in head))
     for row in rows:
-        ours = row["ours_aeroelastic_s"] + row["ours_totals_s"]
-        oas = None
-        if row["oas_aeroelastic_s"] is not None:
-            oas = row["oas_aeroelastic_s"] + row["oas_totals_s"]
         cells = [f"{row['boxes']:8d}"] + [_fmt(row[k]) for k in KEYS]
-        ratios = (
-            oas and ours / oas,
-            ours / row["floor_lu_s"],
-            row["oas_aero_s"] and row["ours_aero_s"] / row["oas_aero_s"],
-            row["ours_aero_s"] / row["floor_lu_s"],
-        )
-        cells += [f"{_fmt(r, ratio=r is None or r >= 0.1)}  " for r in ratios]
-        print(" ".join(cells))
+        ours = row["ours_aeroelastic_s"] + row["ours_totals_s"]
+        ratios = (*speed_ups(row), ours / row["floor_lu_s"])
+        print(" ".join(cells + [_fmt(r, ratio=True) for r in ratios]))
+    matched = [speed_ups(row) for row in rows if row["oas_aeroelastic_s"] is not None]
+    for k, use in enumerate(("cold", "loop")):
+        if matched:
+            worst = min(m[k] for m in matched)
+            verdict = "met" if worst >= 100 else "NOT met"
+            print(f">= 100x OpenAeroStruct at every matched size, {use}: {verdict} ({worst:.0f}x)")
 
 
 def main(argv=None):
@@ -241,7 +295,7 @@ def main(argv=None):
     with tempfile.TemporaryDirectory() as directory:
         for n in (n for n in SIZES if n <= args.max_boxes):
             boxes, row = measure_ours(n, args.repeats, directory)
-            oas = dict.fromkeys(("oas_aero_s", "oas_aeroelastic_s", "oas_totals_s"))
+            oas = dict.fromkeys(OAS_KEYS)
             if n <= args.oas_max_boxes:
                 oas = measure_oas(n, args.repeats, n <= args.direct_max_boxes)
             rows.append({"boxes": boxes, **row, **oas})

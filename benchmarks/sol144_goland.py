@@ -1,13 +1,13 @@
 """SOL 144 equivalent on the Goland deck: time per step, against one dense LU of the AIC size.
 
 Steps, each run a cold start (a new deck, lattice, FE model and aeroelastic; nothing cached):
-read (``read_deck``), lattice (AIC build and LU), FE (assembly and set reduction), coupling
-(splines on the a-set), aeroelastic (``StaticAeroelastic``: rigid and per-displacement strengths,
-Q_aa, Q_ax), trim, stability derivatives (rigid, restrained, unrestrained columns) and hinge
-moment derivatives. Each time is the median of ``--repeats`` runs after one warm-up run, and
-is printed with its ratio to one ``scipy.linalg.lu_factor`` of a random matrix of the AIC's
-size (740 for Goland) measured in the same run. ``--profile`` prints the cProfile hot spots
-of one run.
+read (``read_deck``), then through `Sol144Case`'s operators: lattice (AIC build and LU), FE
+(assembly and set reduction), splines (on their own DOF), aeroelastic (the coupling on the
+a-set and ``StaticAeroelastic``: rigid strengths, spline flexibilities), trim, stability
+derivatives (rigid, restrained, unrestrained columns) and hinge moment derivatives. Each
+time is the median of ``--repeats`` runs after one warm-up run, and is printed with its ratio
+to one ``scipy.linalg.lu_factor`` of a random matrix of the AIC's size (740 for Goland)
+measured in the same run. ``--profile`` prints the cProfile hot spots of one run.
 
 Run: ``python benchmarks/sol144_goland.py [--deck PATH] [--repeats 5] [--profile]``.
 Targets: the whole SOL 144 equivalent under 0.5 s on one core and within 5x the LU.
@@ -29,14 +29,10 @@ import scipy.linalg as sla  # noqa: E402
 
 from mdao_trim.data import CASES  # noqa: E402
 from mdao_trim.model.nastran import read_deck  # noqa: E402
-from mdao_trim.physics.coupling import build_coupling  # noqa: E402
-from mdao_trim.physics.fem import assemble, rigid_body_matrix  # noqa: E402
-from mdao_trim.physics.lattice import VortexLattice  # noqa: E402
-from mdao_trim.physics.static_aeroelastic import StaticAeroelastic  # noqa: E402
 from mdao_trim.sol144 import Sol144Case  # noqa: E402
 
 GOLAND = CASES["goland"]
-STEPS = ("read", "lattice", "fe", "coupling", "aeroelastic", "trim", "derivatives", "hinge")
+STEPS = ("read", "lattice", "fe", "splines", "aeroelastic", "trim", "derivatives", "hinge")
 TOTAL_TARGET_S = 0.5
 RATIO_TARGET = 5.0
 
@@ -52,25 +48,19 @@ def run_once(path):
     times["read"] = clock() - start
 
     start = clock()
-    lattice = VortexLattice(deck.aero, case.trim_case.flight.mach)
-    lattice.lu  # noqa: B018  (AIC build and factorization)
+    case.lattice.lu  # noqa: B018  (AIC build and factorization)
     times["lattice"] = clock() - start
 
     start = clock()
-    fe = assemble(deck.structure)
+    case.fe  # noqa: B018
     times["fe"] = clock() - start
 
     start = clock()
-    coupling = build_coupling(deck.aero, deck.structure, fe, deck.splines)
-    times["coupling"] = clock() - start
+    case.splines  # noqa: B018
+    times["splines"] = clock() - start
 
-    start = clock()  # as Sol144Case.aeroelastic, with the parts built above
-    modes = rigid_body_matrix(deck.structure, deck.aero.reference.point)[fe.a_to_g]
-    tc = case.trim_case
-    aeroelastic = StaticAeroelastic(
-        lattice, fe, coupling, tc.names, [v.kind for v in tc.variables], modes, tc.aunits
-    )
-    case.operators.update(lattice=lattice, fe=fe, aeroelastic=aeroelastic)
+    start = clock()
+    case.aeroelastic  # noqa: B018  (the coupling on the a-set and the operators)
     times["aeroelastic"] = clock() - start
 
     start = clock()

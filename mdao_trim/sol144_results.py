@@ -140,12 +140,17 @@ def _rigid_results(case, reason, where):
     }
 
 
-def deck_results(deck, stresses=False):
+def deck_cases(deck):
+    """{subcase key ("1" without subcases): Sol144Case} of every subcase of a `read_deck`
+    result, sharing one operator dict: each operator is built once for the subcases it holds
+    for (`Sol144Case.operator_key`)."""
+    operators, ids = {}, [s.subcase_id for s in deck.subcases] or [None]
+    return {str(i or 1): Sol144Case.from_parsed(deck, subcase=i, operators=operators) for i in ids}
+
+
+def deck_results(deck, stresses=False, cases=None):
     """Every subcase of a `read_deck` result: ``{"source", "subcases": {id: tables}}`` (with
-    the trimmed stresses, `subcase_results`)."""
-    ids = [s.subcase_id for s in deck.subcases] or [None]
-    cases = {}
-    for sid in ids:
-        case = Sol144Case.from_parsed(deck, subcase=sid)
-        cases[str(sid or 1)] = subcase_results(case, stresses)
-    return {"source": str(deck.path), "subcases": cases}
+    the trimmed stresses, `subcase_results`); ``cases``: its `deck_cases`, if built already."""
+    cases = deck_cases(deck) if cases is None else cases
+    subcases = {key: subcase_results(case, stresses) for key, case in cases.items()}
+    return {"source": str(deck.path), "subcases": subcases}

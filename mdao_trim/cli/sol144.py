@@ -145,21 +145,18 @@ def read_nastran(path):
         raise ValueError(f"--compare {exc}") from None
 
 
-def _export_loads(deck, results):
+def _export_loads(deck, cases, results):
     """Bulk data text of every subcase's trimmed elastic loads (`sol144_loads`)."""
     from mdao_trim.model.nastran.loads_writer import loads_text
-    from mdao_trim.sol144 import Sol144Case
     from mdao_trim.sol144_loads import trimmed_gset_loads
 
-    loads, structure = {}, None
+    loads = {}
     for key, sub in results["subcases"].items():
         if "not_computed" in sub:
             reason = sub["not_computed"]
             raise ValueError(f"--export-loads: subcase {key} has no trimmed solution ({reason})")
-        case = Sol144Case.from_parsed(deck, subcase=int(key) if deck.subcases else None)
-        structure = case.structure
-        loads[int(key)] = trimmed_gset_loads(case).reshape(-1, 6)
-    ids = [g.id for g in structure.grids]
+        loads[int(key)] = trimmed_gset_loads(cases[key]).reshape(-1, 6)
+    ids = [g.id for g in cases[key].structure.grids]
     basic = [0] * len(ids)  # FORCE / MOMENT CID 0: the loads are in basic, whatever the CDs
     return loads_text(ids, basic, loads, f"trimmed elastic loads of {deck.path.name}")
 
@@ -169,7 +166,7 @@ def run(args):
     the comparison; returns the exit status (1: a difference beyond --rtol)."""
     from mdao_trim.data import resolve_case
     from mdao_trim.model.nastran import read_deck
-    from mdao_trim.sol144_results import deck_results
+    from mdao_trim.sol144_results import deck_cases, deck_results
 
     units = parse_units(args.units)
     if args.rtol is not None and args.compare is None:
@@ -181,8 +178,9 @@ def run(args):
     # the f06 is read before the solve: a bad one is reported at once, nothing written
     nastran = read_nastran(args.compare) if args.compare else None
     parsed = read_deck(deck, units=units)
-    results = deck_results(parsed, stresses=args.stresses)
-    loads = _export_loads(parsed, results) if args.export_loads else None
+    cases = deck_cases(parsed)  # built once: the tables and the exported loads share them
+    results = deck_results(parsed, stresses=args.stresses, cases=cases)
+    loads = _export_loads(parsed, cases, results) if args.export_loads else None
 
     def plots(folder):
         from mdao_trim.plots import plot_sol144

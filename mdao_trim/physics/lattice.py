@@ -219,11 +219,13 @@ class VortexLattice:
     def trim_incidence(self, names, kinds):
         """(n_boxes, n_x) incidence per unit of each trim variable (kind CONTROL: the surface
         ``name``; ANGLEA, SIDES, ROLL, PITCH, YAW; URDDi: none, they act through the mass)."""
-        controls = self.control_incidence.tocsc()
+        pairs = list(zip(names, kinds, strict=True))
+        surfaces = [self.model.control_names.index(n) for n, k in pairs if k == CONTROL]
+        controls = iter(self.control_incidence[:, surfaces].toarray().T)  # one sparse slice
         columns = []
-        for name, kind in zip(names, kinds, strict=True):
+        for name, kind in pairs:
             if kind == CONTROL:
-                columns.append(controls[:, self.model.control_names.index(name)].toarray()[:, 0])
+                columns.append(next(controls))
             elif kind in incidence.RIGID_INCIDENCE:
                 columns.append(self.rigid_incidence(kind))
             elif kind.startswith("URDD"):

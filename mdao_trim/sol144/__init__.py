@@ -29,6 +29,8 @@ from mdao_trim.physics.static_aeroelastic import StaticAeroelastic
 from mdao_trim.physics.static_solution import applied_loads
 from mdao_trim.sol144.tables import Sol144Tables
 
+OPERATORS = ("lattice", "fe", "splines", "spline_loads", "aeroelastic")
+
 
 @dataclass
 class Sol144Case(Sol144Tables):
@@ -39,8 +41,11 @@ class Sol144Case(Sol144Tables):
     deck : NastranDeck
     trim_case : TrimCase
     operators : dict
-        The operators built so far (``"lattice"``, ``"fe"``, ``"aeroelastic"``), which cases of
-        the same deck share where they do not depend on what differs (`with_trim_case`).
+        The operators built so far (``"lattice"``, ``"fe"``, ``"splines"``, ``"spline_loads"``,
+        ``"aeroelastic"``), each kept under what it depends on (`operator_key`), so that cases
+        of one deck given one dict (`with_trim_case`, `sol144_results.deck_cases`) build
+        nothing twice: one FE model, K_ll factor and spline set per SPC/SUPORT1/MPC selection,
+        one AIC and its LU per Mach number and XZ symmetry.
     """
 
     deck: object
@@ -63,9 +68,10 @@ class Sol144Case(Sol144Tables):
         return cls.from_parsed(deck, trim_id)
 
     @classmethod
-    def from_parsed(cls, deck, trim_id=None, subcase=None):
+    def from_parsed(cls, deck, trim_id=None, subcase=None, operators=None):
         """The case of a `read_deck` result: its first subcase (or subcase ``subcase``) with
-        its TRIM (or ``trim_id``) and AESYMXZ."""
+        its TRIM (or ``trim_id``) and AESYMXZ; ``operators``: the dict it shares with other
+        cases of the deck."""
         if not deck.trim_cases:
             raise ValueError(f"{deck.path}: the deck has no TRIM card")
         chosen = [s for s in deck.subcases if subcase is None or s.subcase_id == subcase]
@@ -76,25 +82,27 @@ class Sol144Case(Sol144Tables):
             trim_id = selection.trim_id if selection else deck.trim_cases[0].trim_id
         symmetry = selection.symmetry if selection else None
         subcase_id = selection.subcase_id if selection else None
-        return cls(deck, deck.trim_case(trim_id), symmetry=symmetry, subcase_id=subcase_id)
+        operators = {} if operators is None else operators
+        return cls(deck, deck.trim_case(trim_id), operators, symmetry, subcase_id)
 
     def with_trim_case(self, trim_case):
-        """The same deck with another trim case, sharing the operators that still hold.
+        """The same deck with another trim case, sharing the operators that still hold."""
+        case = Sol144Case(self.deck, trim_case, {}, self.symmetry, self.subcase_id)
+        keys = {case.operator_key(name) for name in OPERATORS}
+        case.operators.update({k: v for k, v in self.operators.items() if k in keys})
+        return case
 
-        The structure never depends on the trim case; the AIC and the per-unit-q aeroelastic
-        operators depend on the Mach number and the trim variables, not on their values.
-        """
-        old = self.trim_case
-        shared = {"fe", "splines", "spline_loads"}
-        if trim_case.flight.mach == old.flight.mach:
-            shared.add("lattice")
-            same_variables = [(v.name, v.kind) for v in trim_case.variables] == [
-                (v.name, v.kind) for v in old.variables
-            ]
-            if same_variables and trim_case.aunits == old.aunits:
-                shared.add("aeroelastic")
-        operators = {k: v for k, v in self.operators.items() if k in shared}
-        return Sol144Case(self.deck, trim_case, operators, self.symmetry, self.subcase_id)
+    def operator_key(self, name):
+        """(``name``, what the operator depends on besides the deck): the structure's SPC,
+        SUPORT1 and MPC selection (FE, splines); the Mach number and XZ symmetry (AIC); both,
+        the trim variables' names and kinds and AUNITS (the per-unit-q aeroelastic operators).
+        None depends on q or on the trim variables' values."""
+        tc = self.trim_case
+        structure = id(self.structure)  # subcases selecting the same sets share one
+        lattice = (tc.flight.mach, vlm.image_sign(self.deck.aero.reference, self.symmetry))
+        variables = tuple((v.name, v.kind) for v in tc.variables)
+        depends = {"lattice": lattice, "aeroelastic": (structure, lattice, variables, tc.aunits)}
+        return name, depends.get(name, structure)
 
     def at_flight(self, mach=None, dynamic_pressure=None):
         """The same deck at another flight condition (AIC rebuilt at a new Mach number)."""
@@ -106,9 +114,10 @@ class Sol144Case(Sol144Tables):
         return self.with_trim_case(replace(self.trim_case, flight=new))
 
     def _operator(self, name, build):
-        if name not in self.operators:
-            self.operators[name] = build()
-        return self.operators[name]
+        key = self.operator_key(name)
+        if key not in self.operators:
+            self.operators[key] = build()
+        return self.operators[key]
 
     @property
     def lattice(self):
