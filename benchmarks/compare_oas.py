@@ -42,14 +42,12 @@ from _wings import one_blas_thread  # noqa: E402
 one_blas_thread()  # before numpy is imported
 
 import argparse  # noqa: E402
-import gc  # noqa: E402
 import json  # noqa: E402
 import tempfile  # noqa: E402
-import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 import openmdao.api as om  # noqa: E402
-import scipy.linalg as sla  # noqa: E402
+from _timing import lu_floor, median_analysis_and_totals, median_time  # noqa: E402
 from _wings import (  # noqa: E402
     MACH,
     N_BARS,
@@ -114,58 +112,6 @@ def ours_new_design(problem, rng):
     problem.set_val("EI1", ei1 * rng.uniform(1 - SIZING_SPREAD, 1 + SIZING_SPREAD, ei1.shape))
 
 
-def lu_floor(n):
-    """One ``lu_factor`` of a random, diagonally dominant (n, n) matrix (timed by the caller)."""
-    matrix = np.random.default_rng(0).standard_normal((n, n)) + n * np.eye(n)
-    start = time.perf_counter()
-    sla.lu_factor(matrix, check_finite=False)
-    return time.perf_counter() - start
-
-
-class _NoGarbageCollection:
-    """Collect before a timed run and keep the collector off during it, as ``timeit`` does:
-    a previous run's garbage, or the other code's objects in the process, are not this
-    run's cost (both codes are timed alike)."""
-
-    def __enter__(self):
-        gc.collect()
-        gc.disable()
-
-    def __exit__(self, *exc):
-        gc.enable()
-
-
-def median_time(func, repeats):
-    """Median wall time of ``func()`` over ``repeats`` calls after one warm-up call."""
-    func()
-    times = []
-    for _ in range(repeats):
-        with _NoGarbageCollection():
-            start = time.perf_counter()
-            func()
-            times.append(time.perf_counter() - start)
-    return float(np.median(times))
-
-
-def median_analysis_and_totals(analysis, totals, repeats, prepare=None):
-    """Median (analysis, totals) seconds, each repeat a cold analysis then its totals.
-
-    With ``prepare``, each repeat runs ``analysis(prepare())`` and ``prepare`` is not timed.
-    """
-    runs = []
-    for i in range(repeats + 1):  # the first run is the warm-up
-        argument = prepare() if prepare else None
-        with _NoGarbageCollection():
-            start = time.perf_counter()
-            problem = analysis(argument) if prepare else analysis()
-            middle = time.perf_counter()
-            totals(problem)
-            end = time.perf_counter()
-        if i:
-            runs.append((middle - start, end - middle))
-    return tuple(float(v) for v in np.median(runs, axis=0))
-
-
 def median_loop(problem, new_design, totals, repeats):
     """Median (analysis, totals) seconds of one more design point of the set-up ``problem``:
     ``new_design(problem, rng)``, ``run_model`` and ``totals`` (after a warm-up point)."""
@@ -188,7 +134,7 @@ def measure_ours(n_boxes, repeats, directory):
         ours_aeroelastic, ours_totals, repeats, prepare=lambda: ours_read(deck)
     )
     loop = median_loop(ours_aeroelastic(ours_read(deck)), ours_new_design, ours_totals, repeats)
-    floor = float(np.median([lu_floor(boxes) for _ in range(repeats + 1)][1:]))
+    floor = lu_floor(boxes, repeats)
     return boxes, {
         "ours_aero_s": aero,
         "ours_read_s": read,

@@ -33,14 +33,9 @@ import tempfile  # noqa: E402
 import tracemalloc  # noqa: E402
 
 import numpy as np  # noqa: E402
+from _timing import lu_floor, median_analysis_and_totals  # noqa: E402
 from _wings import rectangular_wing, write_wing_deck  # noqa: E402
-from compare_oas import (  # noqa: E402
-    lu_floor,
-    median_analysis_and_totals,
-    ours_aeroelastic,
-    ours_read,
-    ours_totals,
-)
+from compare_oas import ours_aeroelastic, ours_read, ours_totals  # noqa: E402
 
 BOXES = (250, 500, 1000, 2000, 3000, 5000)
 FLAPS = (5, 10, 20, 50, 100)
@@ -71,7 +66,7 @@ def sweep_boxes(sizes, repeats, directory):
         deck = write_wing_deck(directory, n)
         seconds, peak = run(deck, repeats)
         boxes = rectangular_wing(n).n_boxes
-        floor = float(np.median([lu_floor(boxes) for _ in range(repeats + 1)][1:]))
+        floor = lu_floor(boxes, repeats)
         rows.append((boxes, seconds, floor, peak))
         print(f"{boxes:6d} {seconds:9.4f} {floor:9.4f} {seconds / floor:8.2f} {peak:9.1f}")
     n, t, lu, _ = np.array(rows).T

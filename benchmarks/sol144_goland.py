@@ -25,7 +25,7 @@ import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
-import scipy.linalg as sla  # noqa: E402
+from _timing import lu_floor  # noqa: E402
 
 from mdao_trim.data import CASES  # noqa: E402
 from mdao_trim.model.nastran import read_deck  # noqa: E402
@@ -75,18 +75,6 @@ def run_once(path):
     case.hinge_moment_derivatives()
     times["hinge"] = clock() - start
     return times, case
-
-
-def lu_floor(n, repeats):
-    """Median time of ``scipy.linalg.lu_factor`` of a random (n, n) matrix."""
-    matrix = np.random.default_rng(0).standard_normal((n, n)) + n * np.eye(n)
-    sla.lu_factor(matrix)  # warm-up
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        sla.lu_factor(matrix)
-        times.append(time.perf_counter() - start)
-    return float(np.median(times))
 
 
 def measure(path, repeats):
