@@ -12,6 +12,7 @@ sys.path.insert(0, str(Path(__file__).parents[1] / "benchmarks"))
 import aircraft_scale  # noqa: E402
 import compare_oas  # noqa: E402
 import scaling  # noqa: E402
+import sol144_goland  # noqa: E402
 from _wings import rectangular_wing, write_wing_deck  # noqa: E402
 
 from mdao_trim.sol144 import Sol144Case  # noqa: E402
@@ -43,6 +44,13 @@ def test_compare_openaerostruct_at_the_smallest_size():
     )
     times = compare_oas.measure_oas(100, repeats=1, direct=False)
     assert times["oas_aeroelastic_s"] > 0 and times["oas_totals_s"] > 0
+
+
+def test_sol144_goland_steps(capsys):
+    sol144_goland.main(["--repeats", "1"])
+    out = capsys.readouterr().out
+    assert "740 boxes" in out and "target total < 5 x LU" in out
+    assert all(f"  {step:<12}" in out for step in sol144_goland.STEPS)
 
 
 def test_scaling_at_the_smallest_sizes(monkeypatch, capsys):
