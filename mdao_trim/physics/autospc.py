@@ -19,6 +19,7 @@ and components of the near-null vector.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 import scipy.sparse as sp
@@ -193,35 +194,25 @@ class SparseFactorization:
         if scale and n:
             self.rows, self.cols = stiffness_scaling(a, diagonal=a.diagonal())
             a = sp.csc_matrix(sp.diags(self.rows) @ a @ sp.diags(self.cols))
-        self._a = a
         self.lu = _splu(a)
         norm = abs(a).sum(axis=0).max() if n else 0.0
         self.rcond = 0.0 if self.lu is None else _rcond(self.lu, n, norm)
         if not self.rcond >= threshold(n):
-            raise ill_conditioned(
-                what, self.rcond, n, self.null_vector, labels, elements, hint, mode
-            )
+            null_vector = partial(_null_vector, self.lu, a)
+            raise ill_conditioned(what, self.rcond, n, null_vector, labels, elements, hint, mode)
+        # a (as large as K_ll) is not kept: only the message of a mechanism needs it
 
     def solve(self, rhs, trans=False):
         """``A^-1 rhs`` (``trans``: ``A^-T rhs``) of the unscaled matrix A; rhs (n,) or (n, k)."""
         first, last = (self.cols, self.rows) if trans else (self.rows, self.cols)
         b = np.asarray(rhs, dtype=float)
         shape = (-1,) + (1,) * (b.ndim - 1)
-        x = self.lu.solve(first.reshape(shape) * b, trans="T" if trans else "N")
-        return last.reshape(shape) * x
-
-    def null_vector(self):
-        """|entries| of a unit near-null vector of the scaled matrix (two inverse iterations;
-        an exactly singular matrix is shifted by sqrt(eps) on its unit diagonal first)."""
-        lu = self.lu
-        if lu is None:
-            shift = np.sqrt(np.finfo(float).eps)
-            lu = _splu(self._a + shift * sp.eye(self._a.shape[0], format="csc"))
-        x = np.random.default_rng(0).standard_normal(self._a.shape[0])
-        for _ in range(2):
-            x = lu.solve(x)
-            x = x / np.linalg.norm(x)
-        return np.abs(np.nan_to_num(x))
+        # Fortran order, SuperLU's own: its copy of the scaled rhs is then a plain one
+        b = np.multiply(first.reshape(shape), b, order="F")
+        x = self.lu.solve(b, trans="T" if trans else "N")
+        del b  # the solve returns its own copy
+        x *= last.reshape(shape)
+        return x
 
 
 def factor_stiffness(k, dofs, grid_ids, what="K_ll", elements=None, hint="") -> SparseFactorization:
@@ -238,6 +229,19 @@ def factor_stiffness(k, dofs, grid_ids, what="K_ll", elements=None, hint="") -> 
         "pinned joint, a free part) needs SPC, SUPORT or the missing element"
     )
     return SparseFactorization(k, what, labels, elements, hint)
+
+
+def _null_vector(lu, a):
+    """|entries| of a unit near-null vector of ``a`` (two inverse iterations with its factors
+    ``lu``; an exactly singular one, None, is shifted by sqrt(eps) on its unit diagonal)."""
+    if lu is None:
+        shift = np.sqrt(np.finfo(float).eps)
+        lu = _splu(a + shift * sp.eye(a.shape[0], format="csc"))
+    x = np.random.default_rng(0).standard_normal(a.shape[0])
+    for _ in range(2):
+        x = lu.solve(x)
+        x = x / np.linalg.norm(x)
+    return np.abs(np.nan_to_num(x))
 
 
 def _splu(a):

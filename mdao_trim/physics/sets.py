@@ -183,9 +183,9 @@ def condense_omit(fset: FSet, grids: GridTable, omit=(), aset=None) -> ASet:
     o = np.searchsorted(fset.f_set, omit)
     a = np.setdiff1d(np.arange(fset.f_set.size), o)
     k = fset.K_ff
+    if not o.size:  # the a-set is the f-set: K_ff and M_ff themselves, not copies
+        return ASet(k, fset.M_ff, sp.csr_matrix((0, a.size)), a, o, fset.f_set, omit, None)
     k_aa, m_aa = k[a][:, a], None if fset.M_ff is None else fset.M_ff[a][:, a]
-    if not o.size:
-        return ASet(k_aa.tocsr(), m_aa, sp.csr_matrix((0, a.size)), a, o, fset.f_set, omit, None)
     lu = SparseFactorization(
         k[o][:, o],
         "K_oo of the omitted DOF",

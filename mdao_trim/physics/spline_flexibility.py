@@ -72,6 +72,7 @@ class SplineFlexibility:
             x = k_ll.solve(np.hstack([b_lt[:, spline].toarray(), self.md_l[:, rigid]]))
             by_b.append(self.b_l @ x)
             by_md.append(self.md_l.T @ x)
+            del x  # before the next block's solve
         # complex when K is (a complex-step derivative)
         by_b = np.hstack(by_b) if by_b else np.zeros((n_s, 0))
         by_md = np.hstack(by_md) if by_md else np.zeros((r.size, 0))

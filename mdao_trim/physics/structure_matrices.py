@@ -41,13 +41,15 @@ def assemble_blocks(blocks, n: int, scale: float = 1.0) -> sp.csr_matrix:
     if not blocks:
         return sp.csr_matrix((n, n))
     index = np.int32 if n <= np.iinfo(np.int32).max else np.int64  # scipy's own index type
-
-    def spread(d, v, axis):  # the row (axis 2) or column (axis 1) DOF of every block entry
-        return np.broadcast_to(np.expand_dims(d, axis), v.shape).astype(index).ravel()
-
-    rows = np.concatenate([spread(d, v, 2) for d, v in blocks])
-    cols = np.concatenate([spread(d, v, 1) for d, v in blocks])
-    data = np.concatenate([v.ravel() for _, v in blocks])
+    ends = np.cumsum([0] + [v.size for _, v in blocks])
+    rows, cols = np.empty(ends[-1], index), np.empty(ends[-1], index)
+    data = np.empty(ends[-1], np.result_type(*{v.dtype for _, v in blocks}))
+    # filled in place, block after block: no per-block copies to concatenate
+    for (d, v), start, end in zip(blocks, ends[:-1], ends[1:], strict=True):
+        d = d.astype(index)  # cast once, not per broadcast entry
+        rows[start:end].reshape(v.shape)[...] = d[:, :, None]
+        cols[start:end].reshape(v.shape)[...] = d[:, None, :]
+        data[start:end] = v.ravel()
     if scale != 1.0:
         data *= scale
     return sp.coo_matrix((data, (rows, cols)), shape=(n, n)).tocsr()

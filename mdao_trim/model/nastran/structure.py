@@ -11,6 +11,8 @@ collected and reported in one ValueError.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from mdao_trim.model.nastran import elements as element_cards
@@ -166,7 +168,7 @@ def _grids(model, bad: list[tuple]) -> tuple[list[Grid], list[Spc1]]:
 def _check_nonnegative(card, **fields):
     """Raise naming ``card`` and the field unless every given (non-blank) value is finite >= 0."""
     for name, value in fields.items():
-        if value is not None and not (np.isfinite(value) and value >= 0.0):
+        if value is not None and not (math.isfinite(value) and value >= 0.0):
             raise ValueError(f"{card}: {name} = {value} must be finite and >= 0")
 
 
@@ -190,8 +192,9 @@ def _bar(model, elem, xyz, bad: list[tuple]) -> Bar | None:
     _check_nonnegative(f"MAT1 {mat.mid}", E=mat.e, G=mat.g, RHO=mat.rho)
     if not np.isfinite(prop.nsm or 0.0):
         raise ValueError(f"PBAR {prop.pid}: NSM = {prop.nsm} must be finite")
+    axes_a = grid_axes(model, ga)
     if elem.x is not None and not np.isnan(np.asarray(elem.x, dtype=float)).all():
-        v = grid_axes(model, ga).T @ np.asarray(elem.x, dtype=float)  # in the CD system of GA
+        v = axes_a.T @ np.asarray(elem.x, dtype=float)  # in the CD system of GA
     elif elem.g0 is not None:
         if int(elem.g0) not in xyz:
             raise ValueError(f"CBAR {eid}: G0 = {elem.g0} is not a GRID (orientation by G0)")
@@ -204,7 +207,7 @@ def _bar(model, elem, xyz, bad: list[tuple]) -> Bar | None:
         ga=ga,
         gb=gb,
         v=v,
-        wa=grid_axes(model, ga).T @ np.asarray(elem.wa, dtype=float),
+        wa=axes_a.T @ np.asarray(elem.wa, dtype=float),
         wb=grid_axes(model, gb).T @ np.asarray(elem.wb, dtype=float),
         A=prop.A,
         I1=prop.i1,
