@@ -12,7 +12,6 @@ rigid motions in its null space.
 
 import numpy as np
 import openmdao.api as om
-import scipy.sparse as sp
 
 from mdao_trim.components.inputs import (
     add_dynamic_pressure,
@@ -26,7 +25,7 @@ from mdao_trim.components.trim_inputs import (
     declare_trim_options,
     free_units,
 )
-from mdao_trim.physics.trim_residual import check_free, trim_blocks
+from mdao_trim.physics.trim_residual import LSetStiffness, check_free, trim_blocks
 from mdao_trim.physics.trim_system import TrimSystem
 
 
@@ -118,14 +117,14 @@ class AeroelasticTrim(om.ImplicitComponent):
         return x
 
     def _stiffness(self, inputs):
-        """(K_aa of the input sizing or None for the deck's, its sparse K_ll), kept while the
-        sizing does not change (a complex-step check perturbs it entry by entry)."""
+        """(K_aa of the input sizing or None for the deck's, its K_ll products), kept while
+        the sizing does not change (a complex-step check perturbs it entry by entry)."""
         ae, sizing = self._aeroelastic, self._sizing
         key = None if sizing is None else sizing.values(inputs).tobytes()
         if key != self._stiffness_key:
             stiffness = None if sizing is None else sizing.stiffness(inputs)
-            k_aa = sp.csr_matrix(ae.fe.K_aa if stiffness is None else stiffness)
-            self._k, self._stiffness_key = (stiffness, k_aa[ae.l][:, ae.l]), key
+            k_ll = LSetStiffness(ae.fe.K_aa if stiffness is None else stiffness, ae.l)
+            self._k, self._stiffness_key = (stiffness, k_ll), key
         return self._k
 
     def _system(self, inputs):

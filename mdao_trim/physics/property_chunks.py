@@ -16,6 +16,11 @@ import numpy as np
 from mdao_trim.physics.beam import bar_lumped_mass, bar_unit_stiffness
 from mdao_trim.physics.structure_matrices import _SECTION_PER_ELEMENT, _chunks, grid_dofs
 
+SIZED_CHUNK = 512
+"""Elements per chunk: a quarter of the assembly's, since the complex-step passes of
+`PropertySizing` evaluate K and M complex (2,048 shells took 78 MB of temporaries at 30,000
+DOF, the peak of the whole sized aeroelastic point)."""
+
 
 class Chunk(NamedTuple):
     """Sized elements of one card, the arguments of its family function."""
@@ -29,7 +34,7 @@ class Chunk(NamedTuple):
 
 def sized_chunks(structure, props) -> list[Chunk]:
     """`Chunk` of the elements on ``props``: the shells of a batch together (a section per
-    element), the others by property; at most `structure_matrices._CHUNK` each."""
+    element), the others by property; at most `SIZED_CHUNK` each."""
     index = structure.grid_index
     group = {p.id: i for i, p in enumerate(props)}
     parts = []  # (card, pids, pos, fields)
@@ -50,7 +55,7 @@ def sized_chunks(structure, props) -> list[Chunk]:
                 parts.append((b.card, b.pids[r], pos, {k: v[r] for k, v in b.fields.items()}))
     out = []
     for card, pids, pos, fields in parts:
-        for r in _chunks(len(pids)):  # bounds the kernels' temporaries
+        for r in _chunks(len(pids), SIZED_CHUNK):  # bounds the kernels' temporaries
             arg = pids[r] if card in _SECTION_PER_ELEMENT else int(pids[0])
             f = {k: v[r] for k, v in fields.items()}
             out.append(Chunk(card, arg, pos[r], f, np.array([group[p] for p in pids[r]])))

@@ -82,9 +82,11 @@ def element_matrices(structure) -> list[ElementMatrices]:
     return out
 
 
-def _chunks(n) -> list[np.ndarray]:
-    """Rows 0..n-1 in runs of at most `_CHUNK` (bounds the kernels' temporaries)."""
-    return [np.arange(i, min(i + _CHUNK, n)) for i in range(0, n, _CHUNK)]
+def _chunks(n, size=None) -> list[np.ndarray]:
+    """Rows 0..n-1 in runs of at most ``size`` (default `_CHUNK`; bounds the kernels'
+    temporaries)."""
+    size = size or _CHUNK
+    return [np.arange(i, min(i + size, n)) for i in range(0, n, size)]
 
 
 def _property_rows(pids) -> list[np.ndarray]:

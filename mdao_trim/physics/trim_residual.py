@@ -20,6 +20,19 @@ from mdao_trim.physics.conditioning import Factorization
 from mdao_trim.physics.validity import warn_linear_range
 
 
+class LSetStiffness(NamedTuple):
+    """``K_ll @ u`` from the a-set stiffness itself (sparse or dense): no sliced copy of
+    K_aa is kept (at 100,000 DOF a CSR copy and its l-set slice take 58 MB and 0.35 s)."""
+
+    k_aa: object  #: (n_a, n_a) the deck's K_aa or a sizing's
+    l: np.ndarray  #: a-set rows of the l-set
+
+    def __matmul__(self, u):
+        u_a = np.zeros((self.k_aa.shape[0], *np.shape(u)[1:]), np.result_type(u, self.k_aa))
+        u_a[self.l] = u
+        return (self.k_aa @ u_a)[self.l]
+
+
 class TrimBlocks(NamedTuple):
     """The trim residual per unit column variable, on the spline DOF ``z = B_l u_l``:
 
