@@ -56,6 +56,14 @@ def median_analysis_and_totals(analysis, totals, repeats, prepare=None):
 
 def lu_floor(n, repeats):
     """Median time of one ``scipy.linalg.lu_factor`` of a random, diagonally dominant (n, n)
-    matrix over ``repeats`` factorizations after a warm-up (a new copy each time)."""
+    matrix over ``repeats`` factorizations after a warm-up (a new copy each time). Not
+    collected before each one as `median_time` is: the collection's walk through memory
+    would leave the matrix out of cache (2.5x the 60 us of 100 x 100), and the floor is the
+    LU alone."""
     matrix = np.random.default_rng(0).standard_normal((n, n)) + n * np.eye(n)
-    return median_time(lambda: sla.lu_factor(matrix, check_finite=False), repeats)
+    times = []
+    for _ in range(repeats + 1):
+        start = time.perf_counter()
+        sla.lu_factor(matrix, check_finite=False)
+        times.append(time.perf_counter() - start)
+    return float(np.median(times[1:]))
