@@ -32,12 +32,17 @@ of the AIC's size); ``totals_evals``, compute_totals over one more model evaluat
 the memory bound ``bound_mb`` = 2 (factor + AIC) + 200 MB. The factor is SuperLU's L + U
 nonzeros x 12 bytes (or the dense n_l^2 of a small model), the AIC 8 n_boxes^2 bytes.
 
+By default the children run as a user's script does: OpenMDAO, with OPENMDAO_USE_MPI unset,
+imports mpi4py in ``om.Problem`` and petsc4py in ``compute_totals`` even in a serial run (41 MB
+and about 0.3 s of the totals stage, where they are installed). ``--serial-openmdao`` runs
+them with OPENMDAO_USE_MPI=0, which skips both; the table's header says which.
+
 Printed: a table and the issue's targets, met or not. Nothing is asserted, and no time
 anywhere. ``--json OUT`` writes the rows, which ``scaling.py --aircraft OUT`` fits. README
 ("Aircraft scale") and docs/scale.md have the numbers.
 
 Run ``python benchmarks/aircraft_scale.py [--json OUT] [--max-dof 100000]
-[--cases goland aerobeam freedom ha144f wingbox]``.
+[--cases goland aerobeam freedom ha144f wingbox] [--serial-openmdao]``.
 """
 
 import os
@@ -181,6 +186,7 @@ def measure(name, path) -> dict:
     row["total_s"] = sum(t for _, t, _ in stages.rows)
     row["peak_mb"], row["rss_before_read_mb"] = 1e3 * peak_rss_gb(), base_mb
     row["peak_after_mb"] = {n: 1e3 * gb for n, _, gb in stages.rows}  # where it grows
+    row["mpi4py_imported"] = "mpi4py" in sys.modules
     problem = point.pop("problem", None)
     row |= {k: v for k, v in point.items() if k != "sized"}
     row["floor_s"] = floor(case)["total_s"]
@@ -209,11 +215,12 @@ def child(name, max_dof, tmp) -> dict:
     return row
 
 
-def run_child(name, max_dof, tmp) -> dict:
+def run_child(name, max_dof, tmp, serial=False) -> dict:
     """`child` in a new process (cold; its peak is its own, `peak_rss_gb`); a failure is a
-    row with its stderr's last line."""
+    row with its stderr's last line. ``serial``: OPENMDAO_USE_MPI=0 in the child."""
     argv = [sys.executable, __file__, "--case", name, "--max-dof", str(max_dof), "--tmp", tmp]
-    done = subprocess.run(argv, capture_output=True, text=True)
+    env = os.environ | ({"OPENMDAO_USE_MPI": "0"} if serial else {})
+    done = subprocess.run(argv, capture_output=True, text=True, env=env)
     if done.returncode:
         last = (done.stderr.strip().splitlines() or ["no stderr"])[-1]
         return {"case": name, "note": f"child failed ({done.returncode}): {last}"}
@@ -264,6 +271,7 @@ def main(argv=None):
     parser.add_argument("--max-dof", type=int, default=100_000, help="largest generated case")
     parser.add_argument("--cases", nargs="+", choices=[*DECKS, "wingbox"],
                         default=[*DECKS, "wingbox"])  # fmt: skip
+    parser.add_argument("--serial-openmdao", action="store_true", help="OPENMDAO_USE_MPI=0")
     for hidden in ("--case", "--tmp"):  # the child's
         parser.add_argument(hidden, help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
@@ -280,10 +288,11 @@ def main(argv=None):
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for name in names:
-            rows.append(run_child(name, args.max_dof, tmp))
+            rows.append(run_child(name, args.max_dof, tmp, args.serial_openmdao))
             print(f"  {name}: {rows[-1].get('total_s', rows[-1].get('note'))}", flush=True)
-    print(f"seconds by stage, one BLAS thread, each case a cold process (cpus {os.cpu_count()});"
-          " peak and bound MB; evals: compute_totals / one model evaluation")  # fmt: skip
+    mpi = "OPENMDAO_USE_MPI=0" if args.serial_openmdao else "OpenMDAO's MPI / PETSc imports"
+    print(f"seconds by stage, one BLAS thread, each case a cold process (cpus {os.cpu_count()};"
+          f" {mpi}); peak and bound MB; evals: compute_totals / one model evaluation")  # fmt: skip
     print(table(rows))
     print("\n".join(["issue 15 targets:", *targets(rows)]))
     if args.json:

@@ -60,15 +60,20 @@ def test_scaling_at_the_smallest_sizes(monkeypatch, capsys):
     assert "one flap adds" in capsys.readouterr().out
 
 
-def test_aircraft_scale_at_the_smallest_size(tmp_path, capsys):
+@pytest.mark.parametrize("serial", [False, True])
+def test_aircraft_scale_at_the_smallest_size(tmp_path, capsys, serial):
     out = tmp_path / "rows.json"
-    aircraft_scale.main(["--cases", "wingbox", "--max-dof", "2000", "--json", str(out)])
+    argv = ["--cases", "wingbox", "--max-dof", "2000", "--json", str(out)]
+    aircraft_scale.main(argv + (["--serial-openmdao"] if serial else []))
+    printed = capsys.readouterr().out
+    assert ("OPENMDAO_USE_MPI=0" in printed) == serial and "tot/fl" in printed
     (row,) = json.loads(out.read_text())["rows"]
+    if serial:  # the child's OpenMDAO imported no MPI
+        assert row["mpi4py_imported"] is False
     assert row["case"] == "wingbox-2k" and row["boxes"] == 2000
     assert row["n_flaps"] == 20 and row["n_sizing"] == 100
     timed = ("read_s", "factor_s", "aero_s", "totals_s", "floor_s", "eval_s")
     assert all(row[k] > 0 for k in timed) and row["peak_mb"] > row["rss_before_read_mb"]
-    assert "tot/fl" in capsys.readouterr().out
 
 
 def test_scaling_fits_an_aircraft_power_law(tmp_path):
