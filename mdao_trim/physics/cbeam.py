@@ -26,13 +26,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from mdao_trim.physics.bar_recovery import fiber_stress
 from mdao_trim.physics.beam import bar_transform, point_mass, skew
 from mdao_trim.physics.beam_timoshenko import (
     _inv2,
     _t,
     bending_rigidity,
     expand_end_stiffness,
-    fiber_stress,
     pin_mask,
     release,
 )

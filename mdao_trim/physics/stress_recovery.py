@@ -16,7 +16,8 @@ import numpy as np
 
 from mdao_trim.physics import card_sections as sections
 from mdao_trim.physics import cbeam, rod, solid
-from mdao_trim.physics.beam_timoshenko import BAR_STRESS, BarProperties, bar_stress, cbar_forces
+from mdao_trim.physics.bar_recovery import BAR_STRESS, bar_stress, cbar_forces
+from mdao_trim.physics.beam_timoshenko import BarProperties
 from mdao_trim.physics.stress_tables_shell import shell_stresses
 from mdao_trim.physics.structure_matrices import _conrod
 

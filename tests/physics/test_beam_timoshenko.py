@@ -1,13 +1,12 @@
 """CBAR extras (physics/beam_timoshenko.py): reduction to beam.py, Timoshenko cantilever, I12,
-pin flags, coupled mass, stresses; NASTRAN's CBAR of static_solid_shell_bar (NX 8.5)."""
+pin flags, coupled mass (the forces and stresses: test_bar_recovery.py)."""
 
 import numpy as np
 import pytest
 
 from mdao_trim.physics import beam_timoshenko as bt
+from mdao_trim.physics.bar_recovery import cbar_forces
 from mdao_trim.physics.beam import bar_lumped_mass, bar_transform, bar_unit_stiffness, rigid_offset
-from tests.optional import needs_shared
-from tests.physics import line_harness as harness
 
 E, G = 7.0e10, 2.6e10  # Pa
 A, I1, I2, J = 3.0e-3, 2.0e-6, 5.0e-6, 1.5e-6  # m^2, m^4
@@ -101,25 +100,6 @@ def test_product_of_inertia_couples_the_planes():
     assert tip[1:3] == pytest.approx(want, rel=1e-12)
 
 
-def test_constant_curvature_gives_nastran_fibre_stress():
-    """Nodal values of v = k1 x^2/2, w = k2 x^2/2 (R3 = v', R2 = -w') on an Euler-Bernoulli
-    bar with I12: the recovered stress at (y, z) is -E (y k1 + z k2), whatever I12 is. Checks
-    the I12 signs of the stiffness and of the stress formula together."""
-    length, k1, k2, i12 = 1.3, 2.0e-3, -1.5e-3, 1.8e-6
-    p = bt.BarProperties(E, G, A, I1, I2, J, I12=i12)
-    xa, xb = np.zeros(3), np.array([length, 0.0, 0.0])
-    u = np.zeros(12)
-    u[6 + 1], u[6 + 5] = k1 * length**2 / 2, k1 * length
-    u[6 + 2], u[6 + 4] = k2 * length**2 / 2, -k2 * length
-    f = bt.cbar_forces(xa, xb, [0, 1.0, 0], np.zeros(3), np.zeros(3), p, u)
-    pts = np.array([[0.05, 0.02], [-0.03, 0.04], [0.01, -0.06], [-0.02, -0.01]])
-    s = bt.bar_stress(f, A, I1, I2, i12, pts)
-    want = -E * (pts[:, 0] * k1 + pts[:, 1] * k2)
-    assert s[:4] == pytest.approx(want, rel=1e-10) and s[7:11] == pytest.approx(want, rel=1e-10)
-    assert f[0] == pytest.approx(f[2]) and f[4] == pytest.approx(0, abs=1e-9 * abs(f[0]))
-    assert s[5] == pytest.approx(want.max()) and s[12] == pytest.approx(want.min())
-
-
 def test_pin_flags_release_exactly_the_given_dof():
     """PA = 6 (moment of plane 1 at end A): that end load is zero for any displacement, the
     other end loads are not; the pinned-clamped bar's stiffness at A in y is the cantilever's
@@ -130,7 +110,7 @@ def test_pin_flags_release_exactly_the_given_dof():
     f = k @ RNG.normal(size=(12, 20))
     assert np.all(f[5] == 0.0) and np.all(np.abs(f[[1, 7, 11, 4, 10]]).min(axis=1) > 0)
     assert k[1, 1] == pytest.approx(1 / (length**3 / (3 * E * I1) + length / (0.85 * G * A)), 1e-12)
-    forces = bt.cbar_forces(np.zeros(3), [length, 0, 0], [0, 1.0, 0], np.zeros(3), np.zeros(3),
+    forces = cbar_forces(np.zeros(3), [length, 0, 0], [0, 1.0, 0], np.zeros(3), np.zeros(3),
                             p, RNG.normal(size=12), pa="56", pb="4")  # fmt: skip
     assert forces[0] == 0.0 and forces[1] == 0.0 and forces[7] == 0.0  # M1A, M2A, torque
     k = bt.cbar_local_stiffness(length, p, pa="4", pb="4")
@@ -158,33 +138,3 @@ def test_coupled_mass_rigid_body_properties():
     mp = bt.cbar_mass(xa, xb, v, np.zeros(3), np.zeros(3), mu, coupled=True, released=released)
     assert np.allclose(mp, mp.T, rtol=0, atol=1e-14 * np.abs(mp).max())
     assert not (gamma @ mp @ gamma.T)[5].any()
-
-
-def nastran_cbar():
-    """CBAR 13 of static_solid_shell_bar: geometry, properties, NASTRAN's displacements."""
-    model = harness.read(harness.SOLID_SHELL_BAR)
-    ref = harness.reference(harness.SOLID_SHELL_BAR)
-    elem = model.elements[13]
-    prop, mat = elem.pid_ref, elem.pid_ref.mid_ref
-    # pyNastran 1.3.4 reads a blank PBAR K1/K2 as 1e8; NASTRAN's blank is no shear flexibility.
-    k1, k2 = (k if k < 1e8 else 0.0 for k in (prop.k1, prop.k2))
-    p = bt.BarProperties(mat.e, mat.g, prop.A, prop.i1, prop.i2, prop.j, prop.i12, k1, k2)
-    u = harness.basic_displacements(model, ref["displacements"], [elem.ga, elem.gb]).ravel()
-    return harness.bar_geometry(model, elem), p, prop, u, ref
-
-
-@pytest.mark.verification
-@needs_shared
-def test_cbar_of_static_solid_shell_bar_matches_nx():
-    """NX 8.5's CBAR 13 driven by NASTRAN's displacements of its grids 19, 23: the f06 forces
-    (moments, shears, axial, torque) to 2e-6 of the largest (measured 1.5e-7, the f06's 7
-    digits) and the cbar_stress row to 5e-7 (3.1e-8; PBAR C..F blank: axial only)."""
-    g, p, prop, u, ref = nastran_cbar()
-    f = bt.cbar_forces(g["xa"], g["xb"], g["v"], g["wa"], g["wb"], p, u, g["pa"], g["pb"])
-    nas = harness.f06_bar_forces(harness.SOLID_SHELL_BAR)[13]
-    assert np.abs(f - nas).max() < 2e-6 * np.abs(nas).max()
-    pts = np.array([[prop.c1, prop.c2], [prop.d1, prop.d2], [prop.e1, prop.e2], [prop.f1, prop.f2]])
-    s = bt.bar_stress(f, prop.A, prop.i1, prop.i2, prop.i12, pts)
-    row = ref["stresses"]["cbar_stress"]["rows"][0]
-    want = np.array([row[k] for k in bt.BAR_STRESS])
-    assert np.abs(s - want).max() < 5e-7 * np.abs(want).max()
