@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from mdao_trim.model.nastran.static import StaticDeck, read_static
-from mdao_trim.physics.fem import rigid_body_matrix
+from mdao_trim.physics.gset_matrices import rigid_body_matrix
 from mdao_trim.physics.static_solution import StaticSolution, StaticSystem
 from mdao_trim.physics.stress_recovery import FAILURE_TABLES, stress_tables
 from mdao_trim.physics.weight import WeightTable, weight_table

@@ -54,7 +54,7 @@ class Coupling:
         Parameters
         ----------
         rigid_modes : ndarray (n_g, m)
-            g-set displacements of unit rigid motions, e.g. ``fem.rigid_body_matrix`` (the
+            g-set displacements of unit rigid motions, e.g. ``gset_matrices.rigid_body_matrix`` (the
             six about a point give the force and moment resultants there).
 
         Loads on SPC, AUTOSPC and SUPORT DOF count: they reach the structure all the same.

@@ -20,10 +20,8 @@ import scipy.sparse as sp
 from mdao_trim.model.structure import Structure
 from mdao_trim.physics import mechanism
 from mdao_trim.physics.autospc import SparseFactorization
-from mdao_trim.physics.beam import bar_lumped_mass, bar_unit_stiffness, point_mass, rigid_offset
+from mdao_trim.physics.gset_matrices import bar_arrays, gather, stick_mass, stick_stiffness
 from mdao_trim.physics.rigid_links import rbe2_transform
-from mdao_trim.physics.springs import conm1_mass
-from mdao_trim.physics.structure_matrices import assemble_blocks, element_matrices
 
 AUTOSPC_EPS = 1e-12
 """A DOF whose stiffness diagonal is below this times the largest diagonal of its kind
@@ -124,7 +122,7 @@ class FEModel:
         K is linear in the sizing, so ``stiffness_aa(w)`` is also the directional derivative
         sum_ek w_ek dK_aa/ds_ek for any weights w. Sparse (csc), or an ndarray if ``dense``.
         """
-        k_gg = _assemble_k(self.unit, self.edofs, sizing, self.K_gg.shape[0])
+        k_gg = stick_stiffness(self.unit, self.edofs, sizing, self.K_gg.shape[0])
         k_aa = self._t_ga_dense.T @ (k_gg @ self._t_ga_dense)
         return k_aa if dense else sp.csc_matrix(k_aa)
 
@@ -175,73 +173,6 @@ class FEModel:
         return np.einsum("ei,ekij,ej->ek", p_e, self.unit, u_e)
 
 
-def rigid_body_matrix(structure: Structure, ref=(0.0, 0.0, 0.0)) -> np.ndarray:
-    """g-set displacements of the 6 unit rigid-body motions about ``ref``, (n_g, 6).
-
-    Column j is translation (j < 3) or rotation (j >= 3) about basic axis j % 3 through
-    ``ref`` (basic, length); the NASTRAN weight check is ``D.T @ M_gg @ D / wtmass``.
-    """
-    offsets = _gather(structure.grids, "xyz", 3) - np.asarray(ref, dtype=float)
-    return rigid_offset(offsets).reshape(structure.n_dof, 6)
-
-
-def _gather(cards, name: str, *shape) -> np.ndarray:
-    """Attribute ``name`` of every card, stacked: (len(cards), *shape)."""
-    return np.array([getattr(c, name) for c in cards], dtype=float).reshape(len(cards), *shape)
-
-
-def _assemble_k(unit, edofs, sizing, n_g) -> sp.csr_matrix:
-    return assemble_blocks([(edofs, np.einsum("ek,ekij->eij", sizing, unit))], n_g)
-
-
-def _bar_arrays(s: Structure, xyz: np.ndarray):
-    """Unit stiffness, g-set DOF, sizing and lumped mass of every bar, as batched arrays."""
-    bars, n = s.bars, len(s.bars)
-    ends = np.array([(s.grid_index[b.ga], s.grid_index[b.gb]) for b in bars], int).reshape(n, 2)
-    v, wa, wb = (_gather(bars, name, 3) for name in ("v", "wa", "wb"))
-    props = np.array(
-        [(b.E * b.A, b.E * b.I1, b.E * b.I2, b.G * b.J, b.rho * b.A + b.nsm) for b in bars]
-    ).reshape(n, 5)
-    pids = np.array([-1 if b.pid is None else b.pid for b in bars], dtype=int)
-    xa, xb = xyz[ends[:, 0]], xyz[ends[:, 1]]
-    unit = bar_unit_stiffness(xa, xb, v, wa, wb)
-    m_bars = bar_lumped_mass(xa, xb, wa, wb, props[:, 4])
-    edofs = (6 * ends[:, :, None] + np.arange(6)).reshape(n, 12)
-    return unit, edofs, props[:, :4].copy(), m_bars, pids, props[:, 4].copy()
-
-
-def _point_masses(s: Structure) -> list:
-    """(g-set DOF, mass blocks) of CONM2, CMASS2 and CONM1, in input mass units."""
-    cmass2 = np.array([s.dof(c.grid, c.component) for c in s.cmass2], dtype=int)[:, None]
-    conm2 = 6 * np.array([s.grid_index[c.grid] for c in s.conm2], dtype=int)[:, None]
-    m_conm2 = point_mass(
-        _gather(s.conm2, "mass"), _gather(s.conm2, "offset", 3), _gather(s.conm2, "inertia", 3, 3)
-    )
-    m_cmass2 = _gather(s.cmass2, "mass", 1, 1)
-    conm1 = 6 * np.array([s.grid_index[c["grid"]] for c in s.conm1], dtype=int)[:, None]
-    m_conm1 = conm1_mass(
-        np.array([c["M"] for c in s.conm1]).reshape(-1, 6, 6),
-        np.array([c["axes"] for c in s.conm1]).reshape(-1, 3, 3),
-    )
-    return [(cmass2, m_cmass2), (conm2 + np.arange(6), m_conm2), (conm1 + np.arange(6), m_conm1)]
-
-
-def _assemble_m(s: Structure, m_bars, edofs) -> sp.csr_matrix:
-    return assemble_blocks([(edofs, m_bars), *_point_masses(s)], s.n_dof, s.wtmass)
-
-
-def gset_matrices(structure: Structure) -> tuple[sp.csr_matrix, sp.csr_matrix]:
-    """K_gg and M_gg (WTMASS applied) of every element and mass, sparse, in basic axes."""
-    s = structure
-    unit, edofs, sizing, m_bars, *_ = _bar_arrays(s, _gather(s.grids, "xyz", 3))
-    elements = element_matrices(s)
-    k_blocks = [(edofs, np.einsum("ek,ekij->eij", sizing, unit))]
-    k_gg = assemble_blocks(k_blocks + [(e.edofs, e.K) for e in elements], s.n_dof)
-    m_blocks = [(edofs, m_bars * s.wtmass)] + [(e.edofs, e.M) for e in elements]
-    m_gg = assemble_blocks(m_blocks, s.n_dof) + _assemble_m(s, np.zeros((0, 12, 12)), edofs[:0])
-    return k_gg, m_gg
-
-
 def assemble(structure: Structure, check_singular: bool = True) -> FEModel:
     """Assemble K, M on the g-set and reduce them to the a-set.
 
@@ -262,11 +193,11 @@ def assemble(structure: Structure, check_singular: bool = True) -> FEModel:
     """
     s = structure
     _refuse_beyond_sticks(s)
-    xyz = _gather(s.grids, "xyz", 3)
-    unit, edofs, sizing, m_bars, pids, mass = _bar_arrays(s, xyz)
+    xyz = gather(s.grids, "xyz", 3)
+    unit, edofs, sizing, m_bars, pids, mass = bar_arrays(s, xyz)
     bar_ids = np.array([b.id for b in s.bars], dtype=int)
-    k_gg = _assemble_k(unit, edofs, sizing, s.n_dof)
-    m_gg = _assemble_m(s, m_bars, edofs)
+    k_gg = stick_stiffness(unit, edofs, sizing, s.n_dof)
+    m_gg = stick_mass(s, m_bars, edofs)
     t_gn, n_set = rbe2_transform(s, xyz)
     spc = [s.dof(g, c) for c1 in s.spc1 for g in c1.grids for c in c1.components]
     spc = np.unique(np.array(spc, dtype=int))

@@ -63,7 +63,7 @@ def sized_chunks(structure, props) -> list[Chunk]:
 
 
 def plain_bars(s, pid, xyz, g, f, coupled):
-    """The family function of the plain CBARs of PBAR ``pid``, as `fem.gset_matrices` has
+    """The family function of the plain CBARs of PBAR ``pid``, as `gset_matrices.gset_matrices` has
     them: K = EA, EI1, EI2, GJ times the unit stiffness; the lumped mass, always."""
     p = s.properties[pid]
     xa, xb = xyz[g[:, 0]], xyz[g[:, 1]]

@@ -1,6 +1,6 @@
 """Linear statics (NASTRAN SOL 101) of a `Structure` on its sparse g-set.
 
-K_gg and M_gg of every element (`structure_matrices`, `fem.gset_matrices`) are carried to the
+K_gg and M_gg of every element (`gset_matrices.gset_matrices`) are carried to the
 grids' displacement systems (CD), reduced g -> n -> f -> a by `sets.reduce_sets` (RBE2, RBAR,
 RBE3, MPC; SPC with enforced values; AUTOSPC unless PARAM AUTOSPC NO; OMIT/ASET), and K_ll (the
 a-set less any SUPORT DOF, which SOL 101 holds fixed) is factored once per SPC set by the
@@ -20,7 +20,7 @@ from mdao_trim.model.cards import StaticLoad, StaticSubcase
 from mdao_trim.model.structure import Structure
 from mdao_trim.physics.autospc import SparseFactorization, factor_stiffness
 from mdao_trim.physics.constraints import GridTable, components, mpc, rbar, rbe2
-from mdao_trim.physics.fem import gset_matrices, rigid_body_matrix
+from mdao_trim.physics.gset_matrices import gset_matrices, rigid_body_matrix
 from mdao_trim.physics.rbe3 import rbe3
 from mdao_trim.physics.sets import SetReduction, reduce_sets, spc_set
 from mdao_trim.physics.shell_plane import QUAD_GAUSS, quad_shape

@@ -14,7 +14,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from mdao_trim.physics.fem import rigid_body_matrix
+from mdao_trim.physics.gset_matrices import rigid_body_matrix
 
 
 class WeightTable(NamedTuple):

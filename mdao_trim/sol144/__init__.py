@@ -22,8 +22,8 @@ from mdao_trim.physics.coupling import (
     gset_splines,
     splined_loads,
 )
-from mdao_trim.physics.fem import rigid_body_matrix
 from mdao_trim.physics.fem_general import assemble_structure
+from mdao_trim.physics.gset_matrices import rigid_body_matrix
 from mdao_trim.physics.lattice import VortexLattice
 from mdao_trim.physics.static_aeroelastic import StaticAeroelastic
 from mdao_trim.physics.static_solution import applied_loads

@@ -16,7 +16,7 @@ from mdao_trim.model.nastran import read_cards
 from mdao_trim.model.nastran.aero import read_aero
 from mdao_trim.model.nastran.structure import read_structure
 from mdao_trim.physics import vlm
-from mdao_trim.physics.fem import rigid_body_matrix
+from mdao_trim.physics.gset_matrices import rigid_body_matrix
 from mdao_trim.physics.lattice import VortexLattice
 from mdao_trim.physics.spline_fps import fps_matrices
 from mdao_trim.physics.spline_matrices import box_transfer, ips_matrices
