@@ -1,10 +1,14 @@
-"""Timing helpers shared by the benchmarks: medians of cold runs, and the dense-LU floor.
+"""Timing helpers shared by the benchmarks: medians of cold runs, the dense-LU floor, stages
+with the peak resident memory after each, and cProfile / per-function timers.
 
 Import after the BLAS thread count is set (``_wings.one_blas_thread``): numpy is imported here.
 """
 
 import gc
+import resource
 import time
+from contextlib import contextmanager
+from pathlib import Path
 
 import numpy as np
 import scipy.linalg as sla
@@ -67,3 +71,74 @@ def lu_floor(n, repeats):
         sla.lu_factor(matrix, check_finite=False)
         times.append(time.perf_counter() - start)
     return float(np.median(times[1:]))
+
+
+def peak_rss_gb() -> float:
+    """This program's maximum resident set size so far [GB]: VmHWM of /proc/self/status, the
+    high-water mark of its own address space (new at exec), where Linux has it; else
+    ``ru_maxrss``, which keeps the high-water mark of a parent across fork and exec (a child
+    of a large process would report the parent's size)."""
+    status = Path("/proc/self/status")
+    if status.exists():
+        for line in status.read_text().splitlines():
+            if line.startswith("VmHWM:"):
+                return float(line.split()[1]) / 1e6  # kB
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e6
+
+
+@contextmanager
+def profiling(path):
+    """cProfile what runs inside into ``path`` (nothing when it is None)."""
+    if not path:
+        yield
+        return
+    import cProfile
+
+    profiler = cProfile.Profile()
+    profiler.enable()
+    try:
+        yield
+    finally:
+        profiler.disable()
+        profiler.dump_stats(path)
+
+
+class Stages:
+    """Seconds and the peak RSS after each named stage, in order."""
+
+    def __init__(self):
+        self.rows: list[tuple[str, float, float]] = []
+
+    @contextmanager
+    def __call__(self, name):
+        start = time.perf_counter()
+        yield
+        self.rows.append((name, time.perf_counter() - start, peak_rss_gb()))
+
+    def table(self, first=0) -> str:
+        """The stages and the total of those from ``first`` on."""
+        lines = [f"  {'stage':<34} {'s':>8} {'peak RSS GB':>12}"]
+        lines += [f"  {n:<34} {t:8.2f} {m:12.2f}" for n, t, m in self.rows]
+        total = sum(t for _, t, _ in self.rows[first:])
+        label = f"total from {self.rows[first][0].split()[0]}" if self.rows else "total"
+        lines.append(f"  {label:<34} {total:8.2f} {peak_rss_gb():12.2f}")
+        return "\n".join(lines)
+
+
+@contextmanager
+def timed_attribute(module, name, seconds: dict):
+    """Add the time spent in ``module.name`` to ``seconds[name]`` while in the block."""
+    original = getattr(module, name)
+
+    def wrapper(*args, **kwargs):
+        start = time.perf_counter()
+        try:
+            return original(*args, **kwargs)
+        finally:
+            seconds[name] = seconds.get(name, 0.0) + time.perf_counter() - start
+
+    setattr(module, name, wrapper)
+    try:
+        yield
+    finally:
+        setattr(module, name, original)

@@ -64,9 +64,9 @@ import openmdao.api as om  # noqa: E402
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
+from _timing import Stages, peak_rss_gb  # noqa: E402
 from make_wingbox import write_wingbox  # noqa: E402
 from sol144_wingbox import SI, floor  # noqa: E402
-from static_wingbox import Stages, peak_rss_gb  # noqa: E402
 
 from mdao_trim.components.trim_inputs import trim_inputs  # noqa: E402
 from mdao_trim.data import CASES  # noqa: E402

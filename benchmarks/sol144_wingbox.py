@@ -48,8 +48,8 @@ import scipy.sparse as sp  # noqa: E402
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
+from _timing import Stages, peak_rss_gb, profiling  # noqa: E402
 from make_wingbox import summary_text, write_wingbox  # noqa: E402
-from static_wingbox import Stages, peak_rss_gb, profiling  # noqa: E402
 
 from mdao_trim.groups.aeroelastic_point import AeroelasticPoint  # noqa: E402
 from mdao_trim.model.aero import UnitSystem  # noqa: E402

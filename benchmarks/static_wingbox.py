@@ -30,12 +30,10 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import resource
 import sys
 import tempfile
 import time
 import tracemalloc
-from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -43,77 +41,8 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 HERE = Path(__file__).resolve().parent
-
-
-def peak_rss_gb() -> float:
-    """This program's maximum resident set size so far [GB]: VmHWM of /proc/self/status, the
-    high-water mark of its own address space (new at exec), where Linux has it; else
-    ``ru_maxrss``, which keeps the high-water mark of a parent across fork and exec (a child
-    of a large process would report the parent's size)."""
-    status = Path("/proc/self/status")
-    if status.exists():
-        for line in status.read_text().splitlines():
-            if line.startswith("VmHWM:"):
-                return float(line.split()[1]) / 1e6  # kB
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e6
-
-
-@contextmanager
-def profiling(path):
-    """cProfile what runs inside into ``path`` (nothing when it is None)."""
-    if not path:
-        yield
-        return
-    import cProfile
-
-    profiler = cProfile.Profile()
-    profiler.enable()
-    try:
-        yield
-    finally:
-        profiler.disable()
-        profiler.dump_stats(path)
-
-
-class Stages:
-    """Seconds and the peak RSS after each named stage, in order."""
-
-    def __init__(self):
-        self.rows: list[tuple[str, float, float]] = []
-
-    @contextmanager
-    def __call__(self, name):
-        start = time.perf_counter()
-        yield
-        self.rows.append((name, time.perf_counter() - start, peak_rss_gb()))
-
-    def table(self, first=0) -> str:
-        """The stages and the total of those from ``first`` on."""
-        lines = [f"  {'stage':<34} {'s':>8} {'peak RSS GB':>12}"]
-        lines += [f"  {n:<34} {t:8.2f} {m:12.2f}" for n, t, m in self.rows]
-        total = sum(t for _, t, _ in self.rows[first:])
-        label = f"total from {self.rows[first][0].split()[0]}" if self.rows else "total"
-        lines.append(f"  {label:<34} {total:8.2f} {peak_rss_gb():12.2f}")
-        return "\n".join(lines)
-
-
-@contextmanager
-def timed_attribute(module, name, seconds: dict):
-    """Add the time spent in ``module.name`` to ``seconds[name]`` while in the block."""
-    original = getattr(module, name)
-
-    def wrapper(*args, **kwargs):
-        start = time.perf_counter()
-        try:
-            return original(*args, **kwargs)
-        finally:
-            seconds[name] = seconds.get(name, 0.0) + time.perf_counter() - start
-
-    setattr(module, name, wrapper)
-    try:
-        yield
-    finally:
-        setattr(module, name, original)
+sys.path.insert(0, str(HERE))
+from _timing import Stages, peak_rss_gb, profiling, timed_attribute  # noqa: E402
 
 
 def run_static(path, n_rhs=100, stages=None, seed=0, trace=False) -> dict:

@@ -12,7 +12,7 @@ matrix-free on the spline DOF) and its adjoint totals of CL and the 20 hinge mom
 respect to the 20 flaps are part of the measured peak.
 
 Memory is checked two ways that catch a dense matrix: the child's peak RSS after the last stage
-(VmHWM, `static_wingbox.peak_rss_gb`: every page touched, SuperLU's own factors included; the
+(VmHWM, `_timing.peak_rss_gb`: every page touched, SuperLU's own factors included; the
 floor's second factorization comes after it) and the tracemalloc peak from the assembly on
 (every numpy / scipy array, even one allocated as zeros and never touched). One dense n_a x n_a
 float64 matrix at n_a = 28,921 is 6.7 GB, more than 4 times the 1.5 GB bound. Measured (29,862

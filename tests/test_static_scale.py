@@ -8,7 +8,7 @@ nothing the suite allocated before counts), which writes what it measured to JSO
 asserted (the benchmark prints the times).
 
 Memory is checked two ways that catch a dense matrix: the growth of the child's peak RSS
-(VmHWM, `static_wingbox.peak_rss_gb`: every page touched, SuperLU's own factors included) and
+(VmHWM, `_timing.peak_rss_gb`: every page touched, SuperLU's own factors included) and
 the tracemalloc peak (every numpy / scipy array, even one allocated as zeros and never
 touched). One dense
 n_dof x n_dof float64 matrix at 100,260 DOF is 80 GB, 20 times the 4 GB bound (and more than
