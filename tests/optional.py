@@ -18,7 +18,8 @@ import pytest
 SHARED_MODELS = Path(__file__).resolve().parents[1].parent / "shared" / "models"
 SHARED_REASON = (
     f"the NASTRAN reference decks are not in the repository; they are read from "
-    f"{SHARED_MODELS} (the project's shared folder beside the clone), which is absent here"
+    f"{SHARED_MODELS} (the project's shared folder beside the clone), which is absent here: "
+    "put the shared folder (its models/) beside the clone to run these checks"
 )
 IPOPT_REASON = (
     "IPOPT is optional and cyipopt is not installed here: bash .ci/setup_mpi_ipopt.sh && "

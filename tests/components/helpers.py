@@ -83,3 +83,21 @@ def worst_partial_error(component, values):
         else:
             assert np.linalg.norm(result["J_fwd"]) == 0.0, f"d{of}/d{wrt} should be zero"
     return worst
+
+
+def central_difference_error(component, of, wrt, step, values=None):
+    """max |J - J_fd| / max |J_fd| of the partial d``of``/d``wrt`` of ``component`` against
+    central differences of relative ``step``, at its defaults updated by ``values``; the
+    reference must be non-zero (a zero one would let any analytic partial pass)."""
+    problem = om.Problem(reports=False)
+    problem.model.add_subsystem("c", component, promotes=["*"])
+    problem.setup()
+    for name, value in (values or {}).items():
+        problem.set_val(name, value)
+    problem.run_model()
+    data = problem.check_partials(method="fd", form="central", step=step, step_calc="rel",
+                                  out_stream=None)  # fmt: skip
+    entry = data["c"][of, wrt]
+    scale = np.abs(entry["J_fd"]).max()
+    assert scale > 0.0, f"d{of}/d{wrt}: the central differences are zero"
+    return np.abs(entry["J_fwd"] - entry["J_fd"]).max() / scale

@@ -6,6 +6,7 @@ import pytest
 
 from mdao_trim.components.divergence import ControlEffectiveness, DivergencePressure
 from mdao_trim.sol144 import Sol144Case
+from tests.components.helpers import central_difference_error
 from tests.snapshots import GOLAND_DECK, Q_DIVERGENCE, SNAPSHOT_RTOL
 
 
@@ -77,15 +78,7 @@ def test_divergence_partials_with_respect_to_shell_thickness():
     case = wingbox_case()
     pids = part_pids(case.structure)["upper_skin"][:3]
     sizing = PropertySizing(case.structure, case.fe, [("PSHELL", p, "T") for p in pids])
-    p = om.Problem(reports=False)
     component = DivergencePressure(aeroelastic=case.aeroelastic, property_sizing=sizing,
                                    inverse=True)  # fmt: skip
-    p.model.add_subsystem("div", component, promotes=["*"])
-    p.setup()
-    p.run_model()
-    data = p.check_partials(method="fd", form="central", step=1e-3, step_calc="rel",
-                            out_stream=None)  # fmt: skip
-    entry = data["div"]["inverse_q_divergence", "property_sizing"]
-    scale = np.abs(entry["J_fd"]).max()
-    assert scale > 0.0
-    assert np.abs(entry["J_fwd"] - entry["J_fd"]).max() <= 1.3e-5 * scale
+    error = central_difference_error(component, "inverse_q_divergence", "property_sizing", 1e-3)
+    assert error <= 1.3e-5

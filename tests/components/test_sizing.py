@@ -8,6 +8,7 @@ from openmdao.utils.assert_utils import assert_check_partials
 from mdao_trim.components.sizing import BoxSection, SectionSizing, TipDeflection
 from mdao_trim.studies.goland import goland
 from mdao_trim.studies.goland_multipoint import START_THICKNESS, WING_BARS, goland_box
+from tests.components.helpers import central_difference_error
 
 
 def test_box_properties_thin_wall_limit():
@@ -85,15 +86,7 @@ def test_property_mass_partials(deck, variables):
         case = Sol144Case.from_parsed(read_deck(shared_model("freedom/freedlm.bdf")), subcase=1)
     sizing = PropertySizing(case.structure, case.fe, variables)
     assert sizing.linear_mass == (deck == "wingbox")
-    problem = om.Problem(reports=False)
     component = PropertyMass(property_sizing=sizing, units=UnitSystem("m", "N"))
-    problem.model.add_subsystem("mass", component, promotes=["*"])
-    problem.setup()
-    problem.set_val("property_sizing", 1.2 * sizing.values)
-    problem.run_model()
-    data = problem.check_partials(method="fd", form="central", step=1e-4, step_calc="rel",
-                                  out_stream=None)  # fmt: skip
-    result = data["mass"]["structural_mass", "property_sizing"]
-    reference = np.abs(result["J_fd"]).max()
-    assert reference > 0.0
-    assert np.abs(result["J_fwd"] - result["J_fd"]).max() <= 1.3e-11 * reference
+    values = {"property_sizing": 1.2 * sizing.values}
+    error = central_difference_error(component, "structural_mass", "property_sizing", 1e-4, values)
+    assert error <= 1.3e-11
