@@ -35,8 +35,9 @@ def test_subcases_of_one_selection_share_every_operator():
     alone = Sol144Case.from_parsed(deck, subcase=2)
     shared_x, shared_u = cases["2"].trimmed
     alone_x, alone_u = alone.trimmed
-    np.testing.assert_allclose(shared_x, alone_x, rtol=1e-12, atol=0.0)
-    np.testing.assert_allclose(shared_u, alone_u, rtol=1e-12, atol=1e-15 * abs(alone_u).max())
+    # the same operators, built once or twice: the same numbers, bit for bit
+    np.testing.assert_array_equal(shared_x, alone_x)
+    np.testing.assert_array_equal(shared_u, alone_u)
 
 
 @needs_shared

@@ -64,8 +64,8 @@ def test_cbar_of_static_solid_shell_bar_matches_nx():
 
 def test_stresses_at_a_given_deformation_do_not_follow_the_section():
     """Why `LineStress` stays exact when PBAR A, I1, I2, I12, J are sized (docs/stresses.md):
-    with blank K1, K2 the stresses of a given u are E eps and -E (y, z) kappa (8e-17 apart for
-    doubled properties); a shear-flexible bar's are not (6e-3: the end moments follow EI/KGA)."""
+    with blank K1, K2 the stresses of a given u are E eps and -E (y, z) kappa (1.6e-16 apart for
+    other properties); a shear-flexible bar's are not (6.1e-3: the end moments follow EI/KGA)."""
     rng = np.random.default_rng(0)
     xa, xb, v = np.zeros(3), np.array([1.3, 0.2, 0.1]), np.array([0, 1.0, 0.3])
     u, pts = rng.standard_normal(12), 0.05 * rng.standard_normal((4, 2))
@@ -75,7 +75,7 @@ def test_stresses_at_a_given_deformation_do_not_follow_the_section():
         f = bs.cbar_forces(xa, xb, v, np.zeros(3), np.zeros(3), p, u)
         return bs.bar_stress(f, a, i1, i2, i12, pts)
 
-    for k, low, high in ((0.0, 0.0, 1e-15), (0.85, 1e-3, 1e-1)):
+    for k, low, high in ((0.0, 0.0, 1.6e-15), (0.85, 6.1e-3, 6.2e-3)):
         base = stresses(A, I1, I2, 1e-7, J, k)
         other = stresses(2 * A, 1.5 * I1, 0.8 * I2, 2e-7, 2 * J, k)
         assert low <= np.abs(other - base).max() / np.abs(base).max() <= high

@@ -18,8 +18,9 @@ def test_products_equal_the_sliced_l_set_matrix():
     rng = np.random.default_rng(1)
     u, block = rng.standard_normal(l_set.size), rng.standard_normal((l_set.size, 3))
     product = LSetStiffness(k_aa, l_set)
-    np.testing.assert_allclose(product @ u, k_ll @ u, rtol=1e-14, atol=1e-13)
-    np.testing.assert_allclose(product @ block, k_ll @ block, rtol=1e-14, atol=1e-13)
+    # the same products of the same entries in the same order: equal bit for bit
+    np.testing.assert_array_equal(product @ u, k_ll @ u)
+    np.testing.assert_array_equal(product @ block, k_ll @ block)
 
 
 def test_complex_states_and_dense_stiffness():
@@ -30,4 +31,5 @@ def test_complex_states_and_dense_stiffness():
     for matrix in (k_aa, k_aa.toarray(), k_aa * (1.0 + 0j)):
         out = LSetStiffness(matrix, l_set) @ u
         assert np.iscomplexobj(out)
-        np.testing.assert_allclose(out, expected, rtol=1e-14, atol=1e-13)
+        # sparse: bit for bit; dense: BLAS's order, 2.1e-16 of the largest measured
+        assert np.abs(out - expected).max() <= 2e-15 * np.abs(expected).max()
