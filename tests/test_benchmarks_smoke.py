@@ -39,9 +39,8 @@ def test_compare_ours_and_floor_at_the_smallest_size(tmp_path, capsys):
 
 
 def test_compare_openaerostruct_at_the_smallest_size():
-    pytest.importorskip(
-        "openaerostruct", reason="OpenAeroStruct is the optional 'bench' extra, not in CI"
-    )
+    reason = "OpenAeroStruct is the optional 'bench' extra: pip install -e '.[bench]' to run it"
+    pytest.importorskip("openaerostruct", reason=reason)
     times = compare_oas.measure_oas(100, repeats=1, direct=False)
     assert times["oas_aeroelastic_s"] > 0 and times["oas_totals_s"] > 0
 
