@@ -14,7 +14,13 @@ from pathlib import Path
 from mdao_trim.optimize.driver_results import driver_summary
 from mdao_trim.optimize.ipopt_driver import make_driver
 from mdao_trim.plots import plot_shell_sizing
-from mdao_trim.studies.shell_wing import DRIVER_TOL, PARTS, POINTS, shell_sizing_problem
+from mdao_trim.studies.shell_wing import (
+    ACTIVE_TOL,
+    DRIVER_TOL,
+    PARTS,
+    POINTS,
+    shell_sizing_problem,
+)
 
 sys.path.insert(0, str(Path(__file__).parent))
 from _sizing_cli import run_sizing, sizing_parser  # noqa: E402  (the scripts' shared CLI)
@@ -28,7 +34,8 @@ def solve(driver_name):
     start_mass = float(sizing.structural_weight(sizing.values))
     problem.run_driver()
     x = problem.get_val("property_sizing")
-    out = driver_summary(problem, driver_name, time.perf_counter() - start) | {
+    wall_s = time.perf_counter() - start
+    out = driver_summary(problem, driver_name, wall_s, ACTIVE_TOL) | {
         "mass_kg": float(problem.get_val("structural_mass")[0]),
         "start_mass_kg": start_mass,
         "objective": float(problem.get_val("objective.equivalent_mass")[0]),

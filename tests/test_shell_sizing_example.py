@@ -52,9 +52,12 @@ def test_check_totals_of_the_nested_problem():
 @pytest.mark.verification
 @needs_ipopt
 def test_slsqp_and_ipopt_same_mass(tmp_path):
-    """Both drivers at once (about 100 s each, one core each): the same mass to 2.0e-9 and
-    objective to 1.5e-7 (measured; the issue asks 1e-4 of the weight), 73 stress aggregates
-    active in both (docs/sizing.md)."""
+    """Both drivers at once (90-180 s each, one core each), one-thread BLAS as in CI: the same
+    mass to 1.6e-6 and objective to 1.2e-6 (measured; the issue asks 1e-4 of the weight). IPOPT
+    stops at its tol 1e-6 wherever round-off leads it (with another BLAS threading 2.0e-9 and
+    1.5e-7, after 184 iterations instead of 313). Active within ACTIVE_TOL 1e-5: 73 stress
+    aggregates with SLSQP, 37 with IPOPT, whose others are up to a few 1e-6 further inside
+    (docs/sizing.md); the issue asks at least one."""
     script = ROOT / "run_scripts" / "size_shell_wing.py"
     runs = {}
     for driver in ("slsqp", "ipopt"):
@@ -68,8 +71,8 @@ def test_slsqp_and_ipopt_same_mass(tmp_path):
         assert KEYS <= set(results[driver]) and results[driver]["converged"]
         assert (tmp_path / driver / "shell_sizing.png").stat().st_size > 10_000
     a, b = results["slsqp"], results["ipopt"]
-    assert abs(a["mass_kg"] - b["mass_kg"]) <= 2e-8 * a["mass_kg"]  # 10x the measured 2.0e-9
-    assert abs(a["objective"] - b["objective"]) <= 1.5e-6 * a["objective"]
+    assert abs(a["mass_kg"] - b["mass_kg"]) <= 1.6e-5 * a["mass_kg"]  # 10x the measured
+    assert abs(a["objective"] - b["objective"]) <= 1.2e-5 * a["objective"]
     assert a["mass_kg"] < 0.95 * a["start_mass_kg"]
-    for r in (a, b):
-        assert len(r["active_stress_constraints"]) == 73, r["active_stress_constraints"]
+    assert len(a["active_stress_constraints"]) == 73, a["active_stress_constraints"]
+    assert len(b["active_stress_constraints"]) >= 1, b["active_constraints"]

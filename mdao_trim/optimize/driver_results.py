@@ -23,9 +23,9 @@ def active_constraints(problem, tol=1e-6):
     return active
 
 
-def driver_summary(problem, driver_name, wall_s):
+def driver_summary(problem, driver_name, wall_s, active_tol=1e-6):
     """The common fields of a sizing JSON: driver, converged, iterations, model and derivative
-    evaluations, wall time and the active constraints."""
+    evaluations, wall time and the active constraints (within ``active_tol``)."""
     result = problem.driver.result
     return {
         "driver": driver_name,
@@ -34,5 +34,5 @@ def driver_summary(problem, driver_name, wall_s):
         "model_evals": int(result.model_evals),
         "deriv_evals": int(result.deriv_evals),
         "wall_s": wall_s,
-        "active_constraints": active_constraints(problem),
+        "active_constraints": active_constraints(problem, active_tol),
     }

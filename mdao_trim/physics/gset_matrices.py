@@ -12,8 +12,9 @@ import scipy.sparse as sp
 
 from mdao_trim.model.structure import Structure
 from mdao_trim.physics.beam import bar_lumped_mass, bar_unit_stiffness, point_mass, rigid_offset
+from mdao_trim.physics.sparse_assembly import assemble_blocks
 from mdao_trim.physics.springs import conm1_mass
-from mdao_trim.physics.structure_matrices import assemble_blocks, element_matrices
+from mdao_trim.physics.structure_matrices import element_matrices
 
 
 def rigid_body_matrix(structure: Structure, ref=(0.0, 0.0, 0.0)) -> np.ndarray:

@@ -34,7 +34,8 @@ import scipy.sparse as sp
 
 from mdao_trim.physics.property_chunks import plain_bars, sized_chunks
 from mdao_trim.physics.property_fields import nominal, parse_variables, with_values
-from mdao_trim.physics.structure_matrices import _FAMILIES, assemble_blocks, grid_dofs
+from mdao_trim.physics.sparse_assembly import assemble_blocks
+from mdao_trim.physics.structure_matrices import _FAMILIES, grid_dofs
 
 STEP = 1e-20
 """Complex step, relative to |x_j|: its O(h^2) error is far below roundoff."""

@@ -24,7 +24,8 @@ from mdao_trim.physics.gset_matrices import gset_matrices, rigid_body_matrix
 from mdao_trim.physics.rbe3 import rbe3
 from mdao_trim.physics.sets import SetReduction, reduce_sets, spc_set
 from mdao_trim.physics.shell_plane import QUAD_GAUSS, quad_shape
-from mdao_trim.physics.structure_matrices import cd_transform, shell_area_normal
+from mdao_trim.physics.sparse_assembly import cd_transform
+from mdao_trim.physics.structure_matrices import shell_area_normal
 
 
 @dataclass(frozen=True)

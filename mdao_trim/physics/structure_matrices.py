@@ -2,8 +2,7 @@
 
 Each `ElementBatch` is computed in groups of one property (the kernels are vectorized over
 elements), in basic coordinates at the grids; `element_matrices` returns the blocks with their
-g-set DOF, `assemble_blocks` sums them into a sparse matrix (COO to CSR, nothing dense), and
-`cd_transform` carries basic g-set matrices to the grids' displacement systems.
+g-set DOF, which `mdao_trim.physics.sparse_assembly` sums into sparse matrices.
 Lumped masses unless PARAM COUPMASS > 0 (then each family's coupled mass).
 """
 
@@ -12,7 +11,6 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import numpy as np
-import scipy.sparse as sp
 
 from mdao_trim.model.cards import Card
 from mdao_trim.physics import card_sections as sections
@@ -33,32 +31,6 @@ class ElementMatrices(NamedTuple):
     edofs: np.ndarray  #: (n, k) g-set DOF
     K: np.ndarray  #: (n, k, k)
     M: np.ndarray  #: (n, k, k)
-
-
-def assemble_blocks(blocks, n: int, scale: float = 1.0) -> sp.csr_matrix:
-    """Sum of dense element blocks, (g-set DOF (n_e, k), values (n_e, k, k)) each, (n, n)."""
-    blocks = [(d, v) for d, v in blocks if len(d)]
-    if not blocks:
-        return sp.csr_matrix((n, n))
-    index = np.int32 if n <= np.iinfo(np.int32).max else np.int64  # scipy's own index type
-    ends = np.cumsum([0] + [v.size for _, v in blocks])
-    rows, cols = np.empty(ends[-1], index), np.empty(ends[-1], index)
-    data = np.empty(ends[-1], np.result_type(*{v.dtype for _, v in blocks}))
-    # filled in place, block after block: no per-block copies to concatenate
-    for (d, v), start, end in zip(blocks, ends[:-1], ends[1:], strict=True):
-        d = d.astype(index)  # cast once, not per broadcast entry
-        rows[start:end].reshape(v.shape)[...] = d[:, :, None]
-        cols[start:end].reshape(v.shape)[...] = d[:, None, :]
-        data[start:end] = v.ravel()
-    if scale != 1.0:
-        data *= scale
-    return sp.coo_matrix((data, (rows, cols)), shape=(n, n)).tocsr()
-
-
-def cd_transform(axes) -> sp.csr_matrix:
-    """``u_basic = T u_cd`` over the g-set, block diagonal; ``axes`` (n_grid, 3, 3) rows."""
-    blocks = np.repeat(np.swapaxes(np.asarray(axes, dtype=float), 1, 2), 2, axis=0)
-    return sp.block_diag(list(blocks), format="csr")
 
 
 def element_matrices(structure) -> list[ElementMatrices]:

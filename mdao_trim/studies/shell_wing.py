@@ -42,6 +42,9 @@ POINTS = {"cruise": 1.0, "maneuver": 2.5}  # load factor URDD3 [g]
 #: driver tolerances: SLSQP's on the objective; IPOPT's on its scaled KKT error, which its
 #: limited-memory Hessian takes to about 1e-7 here and no further
 DRIVER_TOL = {"slsqp": 1e-8, "ipopt": 1e-6}
+#: active within this of the bound (in units of ref): IPOPT's barrier stops at its tol with
+#: the active limits up to 1.5e-6 inside them (a one-thread BLAS run), SLSQP on them
+ACTIVE_TOL = 1e-5
 
 
 @dataclass(frozen=True)
