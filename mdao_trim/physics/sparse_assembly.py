@@ -14,7 +14,7 @@ def assemble_blocks(blocks, n: int, scale: float = 1.0) -> sp.csr_matrix:
     """Sum of dense element blocks, (g-set DOF (n_e, k), values (n_e, k, k)) each, (n, n).
 
     Blocks on whole grids (6 DOF each, in order) are summed per pair of grids, 36 values at a
-    time, and their all-zero 6 x 6 parts (a lumped mass's off-diagonal grids) are dropped;
+    time, and the pairs whose sum is all zero (a lumped mass's off-diagonal grids) dropped;
     any other block (3-DOF solids, scalar masses) goes through COO.
     """
     blocks = [(d, v) for d, v in blocks if len(d)]
@@ -48,12 +48,16 @@ def _grid_pairs(blocks, n, dtype) -> sp.csr_matrix:
         keys.append((grids[:, :, None] * n_grids + grids[:, None, :]).ravel())
         values.append(v.reshape(len(d), m, 6, m, 6).transpose(0, 1, 3, 2, 4).reshape(-1, 36))
     keys, values = np.concatenate(keys), np.concatenate(values).astype(dtype, copy=False)
-    live = values.any(axis=1)
-    keys, values = keys[live], values[live]
     order = np.argsort(keys, kind="stable")
     keys = keys[order]
     starts = np.flatnonzero(np.r_[keys[:1] >= 0, keys[1:] != keys[:-1]])
-    summed = np.add.reduceat(values[order], starts, axis=0) if keys.size else values[:0]
+    # the sum as a product: row i of `add` picks the entries of pair i (no gathered copy)
+    add = sp.csr_matrix(
+        (np.ones(keys.size), order, np.r_[starts, keys.size]), shape=(starts.size, keys.size)
+    )
+    summed = add @ values
+    live = summed.any(axis=1)  # a lumped mass's grid pairs off the diagonal
+    summed, starts = summed[live], starts[live]
     rows, cols = np.divmod(keys[starts], n_grids)
     indptr = np.r_[0, np.cumsum(np.bincount(rows, minlength=n_grids))]
     size = 6 * n_grids

@@ -13,13 +13,21 @@ plus a term of rank n_s, so its inverse is the Woodbury update
 (F_R = B_l K_ll^-1 B_l^T, `SplineFlexibility`), and ``T^-T`` is the same with ``S^-T`` and
 ``Q_ss^T`` (K_ll and F_R are symmetric). The border is eliminated by its Schur complement
 ``H - C T^-1 A`` (n_f x n_f), whose transpose serves the transposed solve. A solve costs two
-K_ll solves per right-hand side; nothing formed grows with the structure but n_l x n_f.
-S is singular at restrained divergence: the guard names it.
+K_ll solves per right-hand side, or one when the right-hand side is a spline load B_l^T h:
+then ``B_l w = F_R h`` needs no solve and ``T^-1 B_l^T h = K_ll^-1 B_l^T (h + q t)``. The
+adjoints of outputs that see the structure through the splines only (forces, moments, hinge
+moments, WRBM: `ElasticStrength`) are such loads; `TrimSystem` recognizes them by a
+least-squares h whose residual is round-off. Nothing formed grows with the structure but
+n_l x n_f. S is singular at restrained divergence: the guard names it.
 """
 
 import numpy as np
 
 from mdao_trim.physics.conditioning import Factorization
+
+SPAN_RTOL = 1e-12
+"""A right-hand side within this of B_l^T h (max norm, relative to its largest entry) is
+solved as the spline load h: measured 1.3e-15 (wing box), 3.0e-15 (Goland) on loads B_l^T h."""
 
 
 class TrimSystem:
@@ -39,6 +47,7 @@ class TrimSystem:
 
     def __init__(self, blocks, flexibility, q, free, labels):
         self.blocks, self.k_ll, self.q = blocks, flexibility.k_ll, q
+        self.F_R, self._gram_pinv = flexibility.F_R, None
         n_s = blocks.Q_ss.shape[0]
         self.S = Factorization(
             np.eye(n_s) - q * flexibility.F_R @ blocks.Q_ss,
@@ -65,7 +74,13 @@ class TrimSystem:
             )
 
     def t_solve(self, v, trans=False):
-        """``T^-1 v`` (``trans``: ``T^-T v``), v (n_l,) or (n_l, m): two K_ll solves."""
+        """``T^-1 v`` (``trans``: ``T^-T v``), v (n_l,) or (n_l, m): two K_ll solves, or one
+        for a spline load (`spline_load`), none for zeros (a reverse seed the states miss)."""
+        if not np.any(v):
+            return np.zeros(np.shape(v), dtype=np.result_type(v, float))
+        h = self.spline_load(v)
+        if h is not None:
+            return self.t_solve_spline(h, trans)
         b_l, q_ss = self.blocks.b_l, self.blocks.Q_ss
         w = self.k_ll.solve(v)
         if trans:
@@ -73,6 +88,30 @@ class TrimSystem:
         else:
             t = q_ss @ self.S.solve(b_l @ w)
         return w + self.q * self.k_ll.solve(b_l.T @ t)
+
+    def t_solve_spline(self, h, trans=False):
+        """``T^-1 B_l^T h`` (``trans``: ``T^-T``), h (n_s,) or (n_s, m): one K_ll solve."""
+        b_l, q_ss, f_h = self.blocks.b_l, self.blocks.Q_ss, self.F_R @ h
+        t = self.S.solve(q_ss.T @ f_h, trans=1) if trans else q_ss @ self.S.solve(f_h)
+        return self.k_ll.solve(b_l.T @ (h + self.q * t))
+
+    def spline_load(self, v):
+        """h with ``B_l^T h = v`` to `SPAN_RTOL`, or None (v not a spline load, or not 1-D).
+
+        h is the least-squares one, through the pseudo-inverse of B_l B_l^T (n_s x n_s, once;
+        a spline DOF on no l-set DOF or repeated makes it singular, and any h of the same
+        B_l^T h gives the same solve).
+        """
+        v = np.asarray(v)
+        if v.ndim != 1 or np.iscomplexobj(v):
+            return None
+        b_l = self.blocks.b_l
+        if self._gram_pinv is None:
+            w, vectors = np.linalg.eigh((b_l @ b_l.T).toarray())
+            keep = w > w.max(initial=0.0) * 1e-14
+            self._gram_pinv = (vectors[:, keep] / w[keep]) @ vectors[:, keep].T
+        h = self._gram_pinv @ (b_l @ v)
+        return h if np.abs(b_l.T @ h - v).max() <= SPAN_RTOL * np.abs(v).max() else None
 
     def solve(self, r_l, r_b):
         """States (du (n_l,), dx_f (n_f,)) of ``J [du; dx_f] = [r_l; r_b]``."""
@@ -88,7 +127,6 @@ class TrimSystem:
         if not self.H.size:
             return a, np.zeros(0)
         if self._t_inv_c is None:  # T^-T C^T, once per factorization (reverse mode only)
-            c_t = self.q * (self.blocks.b_l.T @ self.blocks.H_s.T)
-            self._t_inv_c = self.t_solve(c_t, trans=True)
+            self._t_inv_c = self.t_solve_spline(self.q * self.blocks.H_s.T, trans=True)
         y_b = self.schur.solve(g_b - self.A.T @ a, trans=1)
         return a - self._t_inv_c @ y_b, y_b

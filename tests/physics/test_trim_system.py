@@ -1,0 +1,71 @@
+"""The trim Jacobian's solves on the spline DOF (`TrimSystem`): spline loads in one K_ll solve.
+
+On the embedded Goland deck (clamped: balance rows as the border) and the generated shell
+wing box (free-flying, SUPORT rows as the border), both at their subcase's q.
+"""
+
+import numpy as np
+import pytest
+
+from mdao_trim.data import CASES, DATA
+from mdao_trim.model.aero import UnitSystem
+from mdao_trim.model.nastran import read_deck
+from mdao_trim.physics.trim_residual import trim_blocks
+from mdao_trim.physics.trim_system import TrimSystem
+from mdao_trim.sol144 import Sol144Case
+
+DECKS = {
+    "goland": (CASES["goland"], UnitSystem("ft", "lbf")),
+    "wingbox": (DATA / "wingbox_sol144.bdf", UnitSystem("m", "N")),
+}
+
+
+@pytest.fixture(scope="module", params=list(DECKS))
+def system(request):
+    path, units = DECKS[request.param]
+    case = Sol144Case.from_parsed(read_deck(path, units=units), subcase=1)
+    ae, trim = case.aeroelastic, case.trim_case
+    free = [ae.names.index(n) for n in trim.solved_names]
+    blocks = trim_blocks(ae, ae.trim_columns(), len(free))
+    q = trim.flight.dynamic_pressure
+    return TrimSystem(blocks, ae.flexibility(), q, free, trim.solved_names)
+
+
+def _counting(system):
+    """Wrap the K_ll factor's solve with a counter of its calls."""
+    calls, solve = [], system.k_ll.solve
+    system.k_ll = type("Counted", (), {"solve": lambda _, b: calls.append(1) or solve(b)})()
+    return calls
+
+
+@pytest.mark.parametrize("trans", [False, True])
+def test_spline_load_takes_one_solve_and_equals_the_general_solve(system, trans):
+    """T^-1 B_l^T h (and T^-T): one K_ll solve instead of two, the same as the general
+    formula to 7.4e-14 of the largest (measured: Goland T^-T, the worst; wing box 8.3e-15);
+    h recovered from B_l^T h alone."""
+    rng = np.random.default_rng(1)
+    h = rng.normal(size=system.blocks.b_l.shape[0])
+    load = system.blocks.b_l.T @ h
+    expected = system.t_solve_spline(h, trans)
+    calls = _counting(system)
+    fast = system.t_solve(load, trans)
+    assert len(calls) == 1
+    w = system.k_ll.solve(load)  # the general formula, spelled out
+    b_l, q_ss, q = system.blocks.b_l, system.blocks.Q_ss, system.q
+    t = system.S.solve(q_ss.T @ (b_l @ w), trans=1) if trans else q_ss @ system.S.solve(b_l @ w)
+    general = w + q * system.k_ll.solve(b_l.T @ t)
+    scale = np.abs(general).max()
+    assert np.abs(fast - general).max() < 7.4e-13 * scale
+    assert np.abs(expected - general).max() < 7.4e-13 * scale
+
+
+def test_other_loads_take_two_solves_and_zeros_none(system):
+    """A load off the span of B_l^T (a random one: residual of order 1) is solved in full;
+    a zero right-hand side (a reverse seed that misses the states) costs nothing."""
+    n_l = system.blocks.b_l.shape[1]
+    load = np.random.default_rng(2).normal(size=n_l)
+    assert system.spline_load(load) is None
+    calls = _counting(system)
+    system.t_solve(load)
+    assert len(calls) == 2
+    assert not system.t_solve(np.zeros(n_l)).any() and len(calls) == 2
