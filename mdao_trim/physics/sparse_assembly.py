@@ -14,7 +14,7 @@ def assemble_blocks(blocks, n: int, scale: float = 1.0) -> sp.csr_matrix:
     """Sum of dense element blocks, (g-set DOF (n_e, k), values (n_e, k, k)) each, (n, n).
 
     Blocks on whole grids (6 DOF each, in order) are summed per pair of grids, 36 values at a
-    time, and the pairs whose sum is all zero (a lumped mass's off-diagonal grids) dropped;
+    time; the all-zero pairs of a block (a lumped mass's off-diagonal grids) are dropped;
     any other block (3-DOF solids, scalar masses) goes through COO.
     """
     blocks = [(d, v) for d, v in blocks if len(d)]
@@ -41,13 +41,20 @@ def _grid_pairs(blocks, n, dtype) -> sp.csr_matrix:
     """`assemble_blocks` of blocks on whole grids: one 6 x 6 sum per pair of grids (the
     pairs sorted once: 16 per quad instead of 576 entries), as a block-sparse matrix to CSR."""
     n_grids = -(-n // 6)
-    keys, values = [], []
+    views, keys, lives = [], [], []
     for d, v in blocks:
         grids = d[:, ::6].astype(np.int64) // 6
         m = grids.shape[1]
-        keys.append((grids[:, :, None] * n_grids + grids[:, None, :]).ravel())
-        values.append(v.reshape(len(d), m, 6, m, 6).transpose(0, 1, 3, 2, 4).reshape(-1, 36))
-    keys, values = np.concatenate(keys), np.concatenate(values).astype(dtype, copy=False)
+        pairs = v.reshape(len(d), m, 6, m, 6).transpose(0, 1, 3, 2, 4)  # a view
+        live = pairs.any(axis=(3, 4))  # a lumped mass's off-diagonal pairs are zero
+        views.append(pairs)
+        lives.append(live)
+        keys.append((grids[:, :, None] * n_grids + grids[:, None, :])[live])
+    ends = np.cumsum([0] + [k.size for k in keys])
+    values = np.empty((ends[-1], 6, 6), dtype)  # filled in place: no concatenated copy
+    for pairs, live, start, end in zip(views, lives, ends[:-1], ends[1:], strict=True):
+        values[start:end] = pairs[live]
+    keys, values = np.concatenate(keys), values.reshape(-1, 36)
     order = np.argsort(keys, kind="stable")
     keys = keys[order]
     starts = np.flatnonzero(np.r_[keys[:1] >= 0, keys[1:] != keys[:-1]])
@@ -56,8 +63,6 @@ def _grid_pairs(blocks, n, dtype) -> sp.csr_matrix:
         (np.ones(keys.size), order, np.r_[starts, keys.size]), shape=(starts.size, keys.size)
     )
     summed = add @ values
-    live = summed.any(axis=1)  # a lumped mass's grid pairs off the diagonal
-    summed, starts = summed[live], starts[live]
     rows, cols = np.divmod(keys[starts], n_grids)
     indptr = np.r_[0, np.cumsum(np.bincount(rows, minlength=n_grids))]
     size = 6 * n_grids
