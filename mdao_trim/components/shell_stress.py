@@ -104,15 +104,22 @@ class LineStress(om.ExplicitComponent):
     stresses : LineStresses
     l : ndarray of int
     units : UnitSystem
+    property_sizing : PropertySizing, optional
+        The sizing of the point: refused where it moves these stresses at a given deformation
+        (`LineStresses.check_sizing`), which the constant map would not differentiate.
     """
 
     def initialize(self):
         self.options.declare("stresses", types=LineStresses, recordable=False)
         self.options.declare("l", types=np.ndarray, recordable=False)
         self.options.declare("units", types=UnitSystem, recordable=False)
+        self.options.declare("property_sizing", default=None, allow_none=True, recordable=False)
 
     def setup(self):
         op, l = self.options["stresses"], self.options["l"]
+        sizing = self.options["property_sizing"]
+        if sizing is not None:
+            op.check_sizing(sizing.variables)
         self._r = sp.csr_matrix(op.R[:, l])
         n = self._r.shape[0]
         self.add_input("u_l", np.zeros(l.size), desc="l-set deformation (deck length, rad)")

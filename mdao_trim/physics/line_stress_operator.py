@@ -12,6 +12,9 @@ colours (a stringer chain needs 2 or 3), each one call of the recovery.
 
 At fixed displacements these stresses do not depend on PROD A or PBAR A, I1, I2, J (the
 recovery points C..F are the PBAR's own): the sizing moves them through the displacements.
+They do depend on PBARL / PBEAML DIMi (the points move with the dimensions) and on the PBAR
+fields of a shear-flexible bar (K1, K2 given: its end moments follow EI / (K G A)), which R
+does not follow: `LineStresses.check_sizing` refuses those sizings of its elements.
 """
 
 from __future__ import annotations
@@ -78,12 +81,43 @@ class LineStresses:
                     pattern = ids
                 blocks.append((c, comp, values))
         self.rows = pattern
+        self._pids, self._shear_flexible = _properties(structure, cards)
         self.R = _assemble(structure, blocks, colour, cards, len(pattern)) @ fe.T_ga
         self.R = sp.csr_matrix(self.R)
 
     def stresses(self, u_a) -> np.ndarray:
         """Longitudinal stresses (n_rows,) of a-set displacements ``u_a``."""
         return self.R @ u_a
+
+    def check_sizing(self, variables):
+        """Raise ValueError if a sizing variable (`property_fields.Variable`, e.g. of
+        `PropertySizing.variables`) moves the stresses of these elements at a given
+        deformation: R is the deck's, so their derivatives would miss that term."""
+        for v in variables:
+            if v.pid not in self._pids:
+                continue
+            if v.card in ("PBARL", "PBEAML"):
+                why = "the recovery points C..F move with the dimensions"
+            elif v.card == "PBAR" and v.pid in self._shear_flexible:
+                why = "the bar is shear-flexible (K1, K2 given): its end moments follow it"
+            else:
+                continue
+            raise ValueError(
+                f"line stresses with {v.name} sized: at a given deformation {why}, and the "
+                "line stresses keep the deck's; size it without stress constraints on its "
+                "elements (leave their card out of the line stresses) or fix that field"
+            )
+
+
+def _properties(structure, cards):
+    """(property ids of the elements of ``cards``, those of them on a shear-flexible PBAR)."""
+    pids = {int(p) for b in structure.elements if b.card in cards for p in np.unique(b.pids)}
+    if "CBAR" in cards:
+        pids |= {b.pid for b in structure.bars}  # blank K1, K2 (plain bars)
+    props = structure.properties
+    flexible = {p for p in pids if p in props and props[p].card == "PBAR"
+                and (props[p]["K1"] or props[p]["K2"])}  # fmt: skip
+    return pids, flexible
 
 
 def _element_grids(structure, cards):

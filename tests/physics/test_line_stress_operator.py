@@ -3,13 +3,19 @@
 from types import SimpleNamespace
 
 import numpy as np
+import openmdao.api as om
 import pytest
 import scipy.sparse as sp
 
+from mdao_trim.components.shell_stress import LineStress
+from mdao_trim.model.aero import UnitSystem
 from mdao_trim.physics.line_stress_operator import LineStresses
+from mdao_trim.physics.property_fields import parse_variables
+from mdao_trim.physics.property_sizing import PropertySizing
 from mdao_trim.physics.stress_recovery import basic_displacements, stress_tables
 from mdao_trim.static_analysis import StaticCase
 from tests.optional import needs_shared, shared_model
+from tests.physics.test_property_sizing_bars import _read
 
 
 def _expected(tables):
@@ -76,3 +82,32 @@ def test_trimmed_stringer_stresses_of_the_wing_box():
     ref = np.array([expected[tuple(r)] for r in op.rows])
     assert len(ref) == 8 * 248
     assert np.abs(op.stresses(case.trimmed[1]) - ref).max() <= 8.4e-14 * np.abs(ref).max()
+
+
+def test_sizing_that_moves_the_stresses_is_refused(tmp_path):
+    """PBARL / PBEAML DIMi (the recovery points move) and the PBAR fields of a shear-flexible
+    bar (K1, K2: 6.1e-3 at a given deformation, test_bar_recovery) change the line stresses
+    that R keeps: refused, naming the field, by `LineStresses` and by `LineStress`'s set-up.
+    A PBAR of blank K1, K2 passes (1.6e-16), and so does a PBARL whose elements are not in
+    the stresses. (PBAR 90 without its I12, which makes NASTRAN ignore K1, K2.)"""
+    s, fe = _read(tmp_path, edit=lambda properties: setattr(properties[90], "i12", 0.0))
+    assert s.properties[90]["K1"] == 0.8
+    op = LineStresses(s, fe)
+    op.check_sizing(parse_variables(s, [("PBAR", 91, f) for f in ("A", "I1", "I2", "J")])[0])
+    refused = {
+        ("PBARL", 10, "DIM1"): "PBARL 10 DIM1 sized: .* recovery points C..F move",
+        ("PBEAML", 50, "DIM2"): "PBEAML 50 DIM2 sized: .* recovery points C..F move",
+        ("PBAR", 90, "J"): "PBAR 90 J sized: .* shear-flexible",
+    }
+    for variable, match in refused.items():
+        with pytest.raises(ValueError, match=match):
+            op.check_sizing(parse_variables(s, [variable])[0])
+    LineStresses(s, fe, cards=("CBEAM",)).check_sizing(
+        parse_variables(s, [("PBARL", 10, "DIM1")])[0]
+    )
+    sizing = PropertySizing(s, fe, [("PBARL", 11, "DIM2")])
+    component = LineStress(stresses=op, l=fe.l, units=UnitSystem("m", "N"), property_sizing=sizing)
+    problem = om.Problem(reports=False)
+    problem.model.add_subsystem("line", component)
+    with pytest.raises(ValueError, match="PBARL 11 DIM2 sized"):
+        problem.setup()

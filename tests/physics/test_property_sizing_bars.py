@@ -2,9 +2,9 @@
 DIMi, PBAR of Timoshenko CBARs.
 
 Decks: a cantilever written here (every PBARL TYPE on a CBAR, the PBEAML TYPEs with a shear
-centre on CBEAMs, tapered over three stations, offsets, PBAR with K1, K2, I12 and pins, and a
-PBAR of a plain and a pinned CBAR), and from ../shared freedlm.bdf (PBARL BAR and TUBE) and
-aerobeam.bdf (PBEAML BOX).
+centre on CBEAMs, tapered over three stations, offsets, PBAR with I12 (which makes NASTRAN
+ignore its K1, K2) and pins, and a PBAR of a plain and a pinned CBAR), and from ../shared
+freedlm.bdf (PBARL BAR and TUBE) and aerobeam.bdf (PBEAML BOX).
 """
 
 from dataclasses import replace
@@ -56,7 +56,7 @@ PBARS = [(card, pid, f) for card, pid in (("PBAR", 90), ("PBAR", 91)) for f in "
 
 def _cantilever_text(coupmass=False, edit=None) -> str:
     """CBARs on each PBARL and CBEAMs on each PBEAML along x (0.5 m each, orientation turning
-    by 0.3 rad from one to the next, the CBEAMs offset), a CBAR on PBAR 90 (K1, K2, I12),
+    by 0.3 rad from one to the next, the CBEAMs offset), a CBAR on PBAR 90 (I12; K1, K2 ignored),
     a plain CBAR on PBAR 91 and, beside them (without ``coupmass``: pinned CBARs have no
     coupled mass), pinned CBARs on PBAR 90 and 91; ``edit(properties)`` changes the cards."""
     m = BDF(debug=None)
