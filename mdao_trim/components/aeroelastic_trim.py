@@ -26,7 +26,7 @@ from mdao_trim.components.trim_inputs import (
     free_units,
 )
 from mdao_trim.physics.trim_residual import LSetStiffness, check_free, trim_blocks
-from mdao_trim.physics.trim_system import TrimSystem
+from mdao_trim.physics.trim_system import SplineLoads, TrimSystem
 
 
 class AeroelasticTrim(om.ImplicitComponent):
@@ -83,6 +83,7 @@ class AeroelasticTrim(om.ImplicitComponent):
         self._labels = [f"trim variable {n}" for n in free]
         self._n_x, self._n_l = columns.loads.shape[1], aeroelastic.l.size
         self._blocks = trim_blocks(aeroelastic, columns, len(free))
+        self._spline_loads = SplineLoads(self._blocks.b_l)  # kept: B_l is the same at every q
 
         # a clamped model with every trim variable fixed has no trim_free: u_l is the state
         self.add_output("u_l", np.zeros(self._n_l), desc="l-set deformation (deck length, rad)")
@@ -136,7 +137,9 @@ class AeroelasticTrim(om.ImplicitComponent):
             ae, q = self._aeroelastic, dynamic_pressure(self, inputs)
             try:
                 flexibility = ae.flexibility(stiffness)
-                self._trim = TrimSystem(self._blocks, flexibility, q, self._free, self._labels)
+                self._trim = TrimSystem(
+                    self._blocks, flexibility, q, self._free, self._labels, self._spline_loads
+                )
             except ValueError as error:  # a mechanism or divergence: the driver can back off
                 raise om.AnalysisError(f"{self.pathname}: {error}") from None
             self._key = key

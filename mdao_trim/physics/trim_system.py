@@ -16,8 +16,8 @@ plus a term of rank n_s, so its inverse is the Woodbury update
 K_ll solves per right-hand side, or one when the right-hand side is a spline load B_l^T h:
 then ``B_l w = F_R h`` needs no solve and ``T^-1 B_l^T h = K_ll^-1 B_l^T (h + q t)``. The
 adjoints of outputs that see the structure through the splines only (forces, moments, hinge
-moments, WRBM: `ElasticStrength`) are such loads; `TrimSystem` recognizes them by a
-least-squares h whose residual is round-off. Nothing formed grows with the structure but
+moments, WRBM: `ElasticStrength`) are such loads; `SplineLoads` recognizes them by a
+least-squares h whose residual is round-off (once per B_l: a sizing or q change keeps it). Nothing formed grows with the structure but
 n_l x n_f. S is singular at restrained divergence: the guard names it.
 """
 
@@ -43,11 +43,14 @@ class TrimSystem:
         Columns of the FREE trim variables.
     labels : list of str
         The FREE variables in messages.
+    spline_loads : SplineLoads, optional
+        Of the same B_l, kept across systems (q and the sizing change, B_l does not).
     """
 
-    def __init__(self, blocks, flexibility, q, free, labels):
+    def __init__(self, blocks, flexibility, q, free, labels, spline_loads=None):
         self.blocks, self.k_ll, self.q = blocks, flexibility.k_ll, q
-        self.F_R, self._gram_pinv = flexibility.F_R, None
+        self.F_R = flexibility.F_R
+        self.spline_loads = spline_loads or SplineLoads(blocks.b_l)
         n_s = blocks.Q_ss.shape[0]
         self.S = Factorization(
             np.eye(n_s) - q * flexibility.F_R @ blocks.Q_ss,
@@ -96,22 +99,8 @@ class TrimSystem:
         return self.k_ll.solve(b_l.T @ (h + self.q * t))
 
     def spline_load(self, v):
-        """h with ``B_l^T h = v`` to `SPAN_RTOL`, or None (v not a spline load, or not 1-D).
-
-        h is the least-squares one, through the pseudo-inverse of B_l B_l^T (n_s x n_s, once;
-        a spline DOF on no l-set DOF or repeated makes it singular, and any h of the same
-        B_l^T h gives the same solve).
-        """
-        v = np.asarray(v)
-        if v.ndim != 1 or np.iscomplexobj(v):
-            return None
-        b_l = self.blocks.b_l
-        if self._gram_pinv is None:
-            w, vectors = np.linalg.eigh((b_l @ b_l.T).toarray())
-            keep = w > w.max(initial=0.0) * 1e-14
-            self._gram_pinv = (vectors[:, keep] / w[keep]) @ vectors[:, keep].T
-        h = self._gram_pinv @ (b_l @ v)
-        return h if np.abs(b_l.T @ h - v).max() <= SPAN_RTOL * np.abs(v).max() else None
+        """h with ``B_l^T h = v`` to `SPAN_RTOL`, or None (`SplineLoads.coefficients`)."""
+        return self.spline_loads.coefficients(v)
 
     def solve(self, r_l, r_b):
         """States (du (n_l,), dx_f (n_f,)) of ``J [du; dx_f] = [r_l; r_b]``."""
@@ -130,3 +119,28 @@ class TrimSystem:
             self._t_inv_c = self.t_solve_spline(self.q * self.blocks.H_s.T, trans=True)
         y_b = self.schur.solve(g_b - self.A.T @ a, trans=1)
         return a - self._t_inv_c @ y_b, y_b
+
+
+class SplineLoads:
+    """Recognizes spline loads ``v = B_l^T h`` and gives their h (B_l: sparse (n_s, n_l)).
+
+    h is the least-squares one, through the pseudo-inverse of B_l B_l^T (n_s x n_s, formed
+    on first use; a spline DOF on no l-set DOF, or dependent on others, makes B_l B_l^T
+    singular, and any h of the same B_l^T h gives the same solve).
+    """
+
+    def __init__(self, b_l):
+        self.b_l, self._gram_pinv = b_l, None
+
+    def coefficients(self, v):
+        """h with ``B_l^T h = v`` to `SPAN_RTOL`, or None (v not a spline load, or not 1-D)."""
+        v = np.asarray(v)
+        if v.ndim != 1 or np.iscomplexobj(v):
+            return None
+        b_l = self.b_l
+        if self._gram_pinv is None:
+            w, vectors = np.linalg.eigh((b_l @ b_l.T).toarray())
+            keep = w > w.max(initial=0.0) * 1e-14
+            self._gram_pinv = (vectors[:, keep] / w[keep]) @ vectors[:, keep].T
+        h = self._gram_pinv @ (b_l @ v)
+        return h if np.abs(b_l.T @ h - v).max() <= SPAN_RTOL * np.abs(v).max() else None

@@ -11,7 +11,7 @@ from mdao_trim.data import CASES, DATA
 from mdao_trim.model.aero import UnitSystem
 from mdao_trim.model.nastran import read_deck
 from mdao_trim.physics.trim_residual import trim_blocks
-from mdao_trim.physics.trim_system import TrimSystem
+from mdao_trim.physics.trim_system import SplineLoads, TrimSystem
 from mdao_trim.sol144 import Sol144Case
 
 DECKS = {
@@ -21,25 +21,31 @@ DECKS = {
 
 
 @pytest.fixture(scope="module", params=list(DECKS))
-def system(request):
+def parts(request):
+    """(blocks, flexibility, q, free columns, labels) of the deck's subcase 1."""
     path, units = DECKS[request.param]
     case = Sol144Case.from_parsed(read_deck(path, units=units), subcase=1)
     ae, trim = case.aeroelastic, case.trim_case
     free = [ae.names.index(n) for n in trim.solved_names]
     blocks = trim_blocks(ae, ae.trim_columns(), len(free))
-    q = trim.flight.dynamic_pressure
-    return TrimSystem(blocks, ae.flexibility(), q, free, trim.solved_names)
+    return blocks, ae.flexibility(), trim.flight.dynamic_pressure, free, trim.solved_names
 
 
-def _counting(system):
-    """Wrap the K_ll factor's solve with a counter of its calls."""
+@pytest.fixture(scope="module")
+def system(parts):
+    return TrimSystem(*parts, SplineLoads(parts[0].b_l))
+
+
+def _counting(system, monkeypatch):
+    """Wrap the K_ll factor's solve with a counter of its calls (undone after the test)."""
     calls, solve = [], system.k_ll.solve
-    system.k_ll = type("Counted", (), {"solve": lambda _, b: calls.append(1) or solve(b)})()
+    counted = type("Counted", (), {"solve": lambda _, b: calls.append(1) or solve(b)})()
+    monkeypatch.setattr(system, "k_ll", counted)
     return calls
 
 
 @pytest.mark.parametrize("trans", [False, True])
-def test_spline_load_takes_one_solve_and_equals_the_general_solve(system, trans):
+def test_spline_load_takes_one_solve_and_equals_the_general_solve(system, trans, monkeypatch):
     """T^-1 B_l^T h (and T^-T): one K_ll solve instead of two, the same as the general
     formula to 7.4e-14 of the largest (measured: Goland T^-T, the worst; wing box 8.3e-15);
     h recovered from B_l^T h alone."""
@@ -47,7 +53,7 @@ def test_spline_load_takes_one_solve_and_equals_the_general_solve(system, trans)
     h = rng.normal(size=system.blocks.b_l.shape[0])
     load = system.blocks.b_l.T @ h
     expected = system.t_solve_spline(h, trans)
-    calls = _counting(system)
+    calls = _counting(system, monkeypatch)
     fast = system.t_solve(load, trans)
     assert len(calls) == 1
     w = system.k_ll.solve(load)  # the general formula, spelled out
@@ -59,13 +65,25 @@ def test_spline_load_takes_one_solve_and_equals_the_general_solve(system, trans)
     assert np.abs(expected - general).max() < 7.4e-13 * scale
 
 
-def test_other_loads_take_two_solves_and_zeros_none(system):
+def test_other_loads_take_two_solves_and_zeros_none(system, monkeypatch):
     """A load off the span of B_l^T (a random one: residual of order 1) is solved in full;
     a zero right-hand side (a reverse seed that misses the states) costs nothing."""
     n_l = system.blocks.b_l.shape[1]
     load = np.random.default_rng(2).normal(size=n_l)
     assert system.spline_load(load) is None
-    calls = _counting(system)
+    calls = _counting(system, monkeypatch)
     system.t_solve(load)
     assert len(calls) == 2
     assert not system.t_solve(np.zeros(n_l)).any() and len(calls) == 2
+
+
+def test_spline_loads_are_recognized_once_per_b_l(parts, system):
+    """A system at another q (a sizing loop's next point) reuses the recognizer of the same
+    B_l: its pseudo-inverse is formed once."""
+    b_l = system.blocks.b_l
+    load = b_l.T @ np.ones(b_l.shape[0])
+    assert system.spline_load(load) is not None
+    kept = system.spline_loads._gram_pinv
+    blocks, flexibility, q, free, labels = parts
+    other = TrimSystem(blocks, flexibility, 0.5 * q, free, labels, system.spline_loads)
+    assert other.spline_load(load) is not None and other.spline_loads._gram_pinv is kept
