@@ -27,6 +27,7 @@ weight generator's).
 
 from __future__ import annotations
 
+from functools import cached_property
 from types import SimpleNamespace
 
 import numpy as np
@@ -106,15 +107,21 @@ class PropertySizing:
         if not used.all():
             prop = self._props[int(np.argmin(used))]
             raise ValueError(f"{prop.name}: no element uses it; size properties of elements")
-        blocks, masses, self._weight = [], [], 0.0
+        self._last = self._last_derivatives = self._last_mass = self._m0 = None
+
+    @cached_property
+    def _rest(self):
+        """(K_aa, M_aa (None if `linear_mass`) of the elements not sized, the sized elements'
+        mass at the deck's values): on first use, which the deck's own sizing never asks for."""
+        blocks, masses, weight = [], [], 0.0
         for _, edofs, k, m in self._evaluate(self.values, self._chunks):
             blocks.append((edofs, k))
             masses += [] if self.linear_mass else [(edofs, m)]
-            self._weight += float(m[:, 0::6, 0::6].sum())  # T1-T1: a unit translation's mass
-        self._k_rest = (fe.K_aa - self._aa(assemble_blocks(blocks, structure.n_dof))).tocsc()
-        if not self.linear_mass:
-            self._m_rest = (fe.M_aa - self._aa(assemble_blocks(masses, structure.n_dof))).tocsc()
-        self._last = self._last_derivatives = self._last_mass = self._m0 = None
+            weight += float(m[:, 0::6, 0::6].sum())  # T1-T1: a unit translation's mass
+        n, fe = self._s.n_dof, self._fe
+        k_rest = (fe.K_aa - self._aa(assemble_blocks(blocks, n))).tocsc()
+        m_rest = None if self.linear_mass else (fe.M_aa - self._aa(assemble_blocks(masses, n)))
+        return k_rest, None if m_rest is None else m_rest.tocsc(), weight
 
     @property
     def n(self) -> int:
@@ -130,7 +137,7 @@ class PropertySizing:
         x = self._check(x)
         if self._last is None or not np.array_equal(self._last[0], x):
             blocks = [(d, k) for _, d, k, _ in self._evaluate(x, self._chunks)]
-            k = (self._k_rest + self._aa(assemble_blocks(blocks, self._s.n_dof))).tocsc()
+            k = (self._rest[0] + self._aa(assemble_blocks(blocks, self._s.n_dof))).tocsc()
             self._last = (x.copy(), k)
         k = self._last[1]
         return k.toarray() if dense else k
@@ -204,7 +211,7 @@ class PropertySizing:
         x = self._check(x)
         if not self.linear_mass:
             return self._mass_state(x)[2]
-        return self._weight + float(self.structural_weight_gradient() @ (x - self.values))
+        return self._rest[2] + float(self.structural_weight_gradient() @ (x - self.values))
 
     def structural_weight_gradient(self, x=None) -> np.ndarray:
         """d `structural_weight` / dx (n_x,) at ``x`` (default the deck's values): the mass per
@@ -238,7 +245,7 @@ class PropertySizing:
             for _, edofs, _, m in self._evaluate(x, self._chunks):
                 blocks.append((edofs, m))
                 weight += float(m[:, 0::6, 0::6].sum())
-            m = (self._m_rest + self._aa(assemble_blocks(blocks, self._s.n_dof))).tocsc()
+            m = (self._rest[1] + self._aa(assemble_blocks(blocks, self._s.n_dof))).tocsc()
             self._last_mass = (x.copy(), m, weight)
         return self._last_mass
 

@@ -17,8 +17,9 @@ K_ll solves per right-hand side, or one when the right-hand side is a spline loa
 then ``B_l w = F_R h`` needs no solve and ``T^-1 B_l^T h = K_ll^-1 B_l^T (h + q t)``. The
 adjoints of outputs that see the structure through the splines only (forces, moments, hinge
 moments, WRBM: `ElasticStrength`) are such loads; `SplineLoads` recognizes them by a
-least-squares h whose residual is round-off (once per B_l: a sizing or q change keeps it). Nothing formed grows with the structure but
-n_l x n_f. S is singular at restrained divergence: the guard names it.
+least-squares h whose residual is round-off (set up once per B_l: a sizing or q change keeps
+it). Nothing formed grows with the structure but n_l x n_f. S is singular at restrained
+divergence: the guard names it.
 """
 
 import numpy as np
