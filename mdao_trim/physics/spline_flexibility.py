@@ -14,8 +14,9 @@ and the unrestrained one (mean axes ``D^T M u = 0`` with inertia relief, SOL144_
 ``(I - q F_U Q_ss) z = q F_U L`` with ``F_U = B G B^T``, where the mean-axis flexibility is
 ``G F = Pi [K_ll^-1 (P F)_l; 0]``: the load relieved by the rigid-body inertia
 ``P = I - M D m^-1 D^T`` (m = D^T M D), the displacement made mass-orthogonal to the modes
-``Pi = I - D m^-1 D^T M``. Both need K_ll^-1 only on the n_s columns of B_l^T and the n_r of
-(M D)_l: one factorization, solved in blocks whose products with B_l and (M D)_l^T are all
+``Pi = I - D m^-1 D^T M``. Both need K_ll^-1 only on the n_s columns of B_l^T (on a basis of
+them: a spline DOF that is a combination of others adds no solve, `spline_basis`) and the n_r
+of (M D)_l: one factorization, solved in blocks whose products with B_l and (M D)_l^T are all
 that is kept (n_s x n_s at most; `n_l` x `BLOCK` at a time). A displacement u itself is one
 more solve when it is asked for. Restrained divergence is an eigenvalue of the small F_R Q_ss
 (its nonzero spectrum is that of K_ll^-1 Q_ll; `restrained_eigen`).
@@ -25,9 +26,39 @@ from functools import cached_property
 
 import numpy as np
 import scipy.sparse as sp
+from scipy.linalg import lapack
 
 #: right-hand sides solved together: n_l x BLOCK doubles at a time
 BLOCK = 64
+#: a spline DOF is taken as a combination of the basis rows when it is one to this (max norm,
+#: relative to B_l's largest entry); else every row is solved
+DEPENDENT_RTOL = 1e-12
+
+
+def spline_basis(b_l):
+    """(basis rows (r,), P (n_s, r)) with ``B_l = P B_l[rows]``: the rows that pivoted Cholesky
+    of B_l B_l^T keeps, the others their least-squares combinations, exact to
+    `DEPENDENT_RTOL` (else every row, P = I). Spline DOF on grids that rigid elements tie
+    together depend on each other: the generated wing box's 116 have rank 56."""
+    n_s = b_l.shape[0]
+    every = (np.arange(n_s), np.eye(n_s))
+    if n_s == 0:
+        return every
+    gram = (b_l @ b_l.T).toarray()
+    _, piv, rank, info = lapack.dpstrf(gram)
+    if info < 0 or rank >= n_s:
+        return every
+    rows = np.sort(piv[:rank] - 1)
+    others = np.setdiff1d(np.arange(n_s), rows)
+    coefficients = np.linalg.solve(gram[np.ix_(rows, rows)], gram[np.ix_(rows, others)]).T
+    dependent = b_l[others] - sp.csr_matrix(coefficients) @ b_l[rows]
+    scale = abs(b_l).max() if b_l.nnz else 1.0
+    if dependent.nnz and abs(dependent).max() > DEPENDENT_RTOL * scale:
+        return every
+    p = np.zeros((n_s, rank))
+    p[rows, np.arange(rank)] = 1.0
+    p[others] = coefficients
+    return rows, p
 
 
 class SplineFlexibility:
@@ -45,14 +76,16 @@ class SplineFlexibility:
         Spline DOF per a-set displacement.
     l, r : ndarray of int
         The l-set and SUPORT DOF in the a-set.
+    basis : tuple, optional
+        `spline_basis` of B_l (kept by the caller across stiffnesses; else formed here).
     """
 
-    def __init__(self, k_ll, k_lr, m_aa, b, l, r):
+    def __init__(self, k_ll, k_lr, m_aa, b, l, r, basis=None):
         self.k_ll, self.l, self.r = k_ll, l, r
         b = sp.csr_matrix(b)
         self.b_l = b[:, l].tocsr()
-        n_a, n_s = b.shape[1], b.shape[0]
-        self.n_a = n_a
+        rows, p = spline_basis(self.b_l) if basis is None else basis
+        self.n_a = n_a = b.shape[1]
         d_l = -k_ll.solve(np.asarray(sp.csr_matrix(k_lr).toarray())) if r.size else None
         d = np.zeros((n_a, r.size), dtype=float if d_l is None else d_l.dtype)
         if r.size:
@@ -62,22 +95,26 @@ class SplineFlexibility:
         self.md_l = md[l]
         self.rigid_body_mass = d.T @ md
         self.E = b @ d  # spline DOF of the rigid-body modes (n_s, n_r)
-        # K_ll^-1 on [B_l^T, (M D)_l], kept only through B_l and (M D)_l^T
-        n_rhs = n_s + r.size
-        b_lt = self.b_l.T.tocsc()
+        # K_ll^-1 on [B_b^T, (M D)_l], kept only through B_b and (M D)_l^T: B_b are the basis
+        # rows of B_l (B_l = P B_b), so a spline DOF that depends on others needs no solve
+        b_b = self.b_l[rows]
+        n_b = rows.size
+        n_rhs = n_b + r.size
+        b_bt = b_b.T.tocsc()
         by_b, by_md = [], []
         for start in range(0, n_rhs, BLOCK):
             cols = np.arange(start, min(start + BLOCK, n_rhs))
-            spline, rigid = cols[cols < n_s], cols[cols >= n_s] - n_s
-            x = k_ll.solve(np.hstack([b_lt[:, spline].toarray(), self.md_l[:, rigid]]))
-            by_b.append(self.b_l @ x)
+            spline, rigid = cols[cols < n_b], cols[cols >= n_b] - n_b
+            x = k_ll.solve(np.hstack([b_bt[:, spline].toarray(), self.md_l[:, rigid]]))
+            by_b.append(b_b @ x)
             by_md.append(self.md_l.T @ x)
             del x  # before the next block's solve
         # complex when K is (a complex-step derivative)
-        by_b = np.hstack(by_b) if by_b else np.zeros((n_s, 0))
+        by_b = np.hstack(by_b) if by_b else np.zeros((n_b, 0))
         by_md = np.hstack(by_md) if by_md else np.zeros((r.size, 0))
-        self.F_R = (by_b[:, :n_s] + by_b[:, :n_s].T) / 2
-        self._c1, self._c3 = by_b[:, n_s:], by_md[:, n_s:]
+        f_r = p @ by_b[:, :n_b] @ p.T
+        self.F_R = (f_r + f_r.T) / 2
+        self._c1, self._c3 = p @ by_b[:, n_b:], by_md[:, n_b:]
 
     @cached_property
     def F_U(self):

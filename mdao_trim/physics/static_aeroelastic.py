@@ -30,7 +30,7 @@ import scipy.sparse as sp
 
 from mdao_trim.physics import mechanism, trim_residual, vlm
 from mdao_trim.physics.coupling import body_spline_loads
-from mdao_trim.physics.spline_flexibility import SplineFlexibility
+from mdao_trim.physics.spline_flexibility import SplineFlexibility, spline_basis
 from mdao_trim.physics.validity import ElasticNotCoupled
 
 _ACCELERATIONS = {f"URDD{i}": i - 1 for i in range(1, 7)}
@@ -195,7 +195,13 @@ class StaticAeroelastic:
 
     def _flexibility(self, k_ll, k_aa):
         k_lr = sp.csr_matrix(k_aa)[self.l][:, self.r]
-        return SplineFlexibility(k_ll, k_lr, self.fe.M_aa, self.B, self.l, self.r)
+        basis = self._spline_basis
+        return SplineFlexibility(k_ll, k_lr, self.fe.M_aa, self.B, self.l, self.r, basis)
+
+    @cached_property
+    def _spline_basis(self):
+        """`spline_basis` of B_l, the same for every stiffness."""
+        return spline_basis(sp.csr_matrix(self.B)[:, self.l].tocsr())
 
     @property
     def D_a(self):
