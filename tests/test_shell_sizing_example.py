@@ -53,11 +53,11 @@ def test_check_totals_of_the_nested_problem():
 @needs_ipopt
 def test_slsqp_and_ipopt_same_mass(tmp_path):
     """Both drivers at once (90-180 s each, one core each), one-thread BLAS as in CI: the same
-    mass to 1.6e-6 and objective to 1.2e-6 (measured; the issue asks 1e-4 of the weight). IPOPT
-    stops at its tol 1e-6 wherever round-off leads it (with another BLAS threading 2.0e-9 and
-    1.5e-7, after 184 iterations instead of 313). Active within ACTIVE_TOL 1e-5: 73 stress
-    aggregates with SLSQP, 37 with IPOPT, whose others are up to a few 1e-6 further inside
-    (docs/sizing.md); the issue asks at least one."""
+    mass to 2.1e-9 and objective to 2.2e-7 (measured), or 1.6e-6 and 1.2e-6 on the other
+    round-off path IPOPT (tol 1e-6) took with an intermediate code (313 iterations instead of
+    172); the issue asks 1e-4 of the weight: the test allows 10x the worst seen. Active within
+    ACTIVE_TOL 1e-5: 73 stress aggregates with SLSQP, and with IPOPT 73 (37 on that other
+    path, its others a few 1e-6 inside; docs/sizing.md); the issue asks at least one."""
     script = ROOT / "run_scripts" / "size_shell_wing.py"
     runs = {}
     for driver in ("slsqp", "ipopt"):
