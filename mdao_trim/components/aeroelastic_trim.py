@@ -83,7 +83,8 @@ class AeroelasticTrim(om.ImplicitComponent):
         self._labels = [f"trim variable {n}" for n in free]
         self._n_x, self._n_l = columns.loads.shape[1], aeroelastic.l.size
         self._blocks = trim_blocks(aeroelastic, columns, len(free))
-        self._spline_loads = SplineLoads(self._blocks.b_l)  # kept: B_l is the same at every q
+        # kept: B_l and its basis are the same at every q and sizing
+        self._spline_loads = SplineLoads(self._blocks.b_l, aeroelastic.spline_basis)
 
         # a clamped model with every trim variable fixed has no trim_free: u_l is the state
         self.add_output("u_l", np.zeros(self._n_l), desc="l-set deformation (deck length, rad)")

@@ -195,12 +195,12 @@ class StaticAeroelastic:
 
     def _flexibility(self, k_ll, k_aa):
         k_lr = sp.csr_matrix(k_aa)[self.l][:, self.r]
-        basis = self._spline_basis
+        basis = self.spline_basis
         return SplineFlexibility(k_ll, k_lr, self.fe.M_aa, self.B, self.l, self.r, basis)
 
     @cached_property
-    def _spline_basis(self):
-        """`spline_basis` of B_l, the same for every stiffness."""
+    def spline_basis(self):
+        """`spline_flexibility.spline_basis` of B_l: the same for every stiffness."""
         return spline_basis(sp.csr_matrix(self.B)[:, self.l].tocsr())
 
     @property

@@ -17,18 +17,22 @@ K_ll solves per right-hand side, or one when the right-hand side is a spline loa
 then ``B_l w = F_R h`` needs no solve and ``T^-1 B_l^T h = K_ll^-1 B_l^T (h + q t)``. The
 adjoints of outputs that see the structure through the splines only (forces, moments, hinge
 moments, WRBM: `ElasticStrength`) are such loads; `SplineLoads` recognizes them by a
-least-squares h whose residual is round-off (set up once per B_l: a sizing or q change keeps
-it). Nothing formed grows with the structure but n_l x n_f. S is singular at restrained
-divergence: the guard names it.
+least-squares h on the basis rows of the spline DOF (those of `SplineFlexibility`), whose
+residual is round-off (set up once per B_l: a sizing or q change keeps it). Nothing formed
+grows with the structure but n_l x n_f. S is singular at restrained divergence: the guard
+names it.
 """
 
 import numpy as np
+from scipy.linalg import cho_factor, cho_solve
 
 from mdao_trim.physics.conditioning import Factorization
+from mdao_trim.physics.spline_flexibility import spline_basis
 
 SPAN_RTOL = 1e-12
 """A right-hand side within this of B_l^T h (max norm, relative to its largest entry) is
-solved as the spline load h: measured 1.3e-15 (wing box), 3.0e-15 (Goland) on loads B_l^T h."""
+solved as the spline load h: measured 4.8e-15 (wing box), 1.7e-15 (30k wing box), 4.9e-16
+(Goland) on loads B_l^T h."""
 
 
 class TrimSystem:
@@ -51,7 +55,7 @@ class TrimSystem:
     def __init__(self, blocks, flexibility, q, free, labels, spline_loads=None):
         self.blocks, self.k_ll, self.q = blocks, flexibility.k_ll, q
         self.F_R = flexibility.F_R
-        self.spline_loads = spline_loads or SplineLoads(blocks.b_l)
+        self.spline_loads = spline_loads or SplineLoads(blocks.b_l, spline_basis(blocks.b_l))
         n_s = blocks.Q_ss.shape[0]
         self.S = Factorization(
             np.eye(n_s) - q * flexibility.F_R @ blocks.Q_ss,
@@ -125,23 +129,28 @@ class TrimSystem:
 class SplineLoads:
     """Recognizes spline loads ``v = B_l^T h`` and gives their h (B_l: sparse (n_s, n_l)).
 
-    h is the least-squares one, through the pseudo-inverse of B_l B_l^T (n_s x n_s, formed
-    on first use; a spline DOF on no l-set DOF, or dependent on others, makes B_l B_l^T
-    singular, and any h of the same B_l^T h gives the same solve).
+    On the basis rows of `spline_flexibility.spline_basis` (``B_l = P B_b``, B_b of full row
+    rank): ``h_b = (B_b B_b^T)^-1 B_b v`` by Cholesky (formed on first use), h = h_b on those
+    rows and 0 elsewhere, since ``B_l^T h = B_b^T h_b``. Without an exact basis (B_l B_l^T
+    singular) nothing is recognized.
     """
 
-    def __init__(self, b_l):
-        self.b_l, self._gram_pinv = b_l, None
+    def __init__(self, b_l, basis):
+        self.b_l, self._rows, self._factor = b_l, basis[0], None
 
     def coefficients(self, v):
         """h with ``B_l^T h = v`` to `SPAN_RTOL`, or None (v not a spline load, or not 1-D)."""
         v = np.asarray(v)
-        if v.ndim != 1 or np.iscomplexobj(v):
+        if v.ndim != 1 or np.iscomplexobj(v) or not self._rows.size:
             return None
-        b_l = self.b_l
-        if self._gram_pinv is None:
-            w, vectors = np.linalg.eigh((b_l @ b_l.T).toarray())
-            keep = w > w.max(initial=0.0) * 1e-14
-            self._gram_pinv = (vectors[:, keep] / w[keep]) @ vectors[:, keep].T
-        h = self._gram_pinv @ (b_l @ v)
-        return h if np.abs(b_l.T @ h - v).max() <= SPAN_RTOL * np.abs(v).max() else None
+        b_b = self.b_l[self._rows]
+        if self._factor is None:
+            try:
+                self._factor = cho_factor((b_b @ b_b.T).toarray())
+            except np.linalg.LinAlgError:
+                self._factor = False
+        if self._factor is False:
+            return None
+        h = np.zeros(self.b_l.shape[0])
+        h[self._rows] = cho_solve(self._factor, b_b @ v)
+        return h if np.abs(self.b_l.T @ h - v).max() <= SPAN_RTOL * np.abs(v).max() else None

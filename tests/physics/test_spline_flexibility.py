@@ -48,7 +48,7 @@ def test_flexibilities_on_the_basis_equal_those_of_every_row(path, units, n_basi
     round-off of the largest entry (2.7e-15, 5.6e-15)."""
     case = Sol144Case.from_parsed(read_deck(path, units=units), subcase=1)
     ae, fe = case.aeroelastic, case.fe
-    rows, _ = ae._spline_basis
+    rows, _ = ae.spline_basis
     k_lr = sp.csr_matrix(fe.K_aa)[ae.l][:, ae.r]
     n_s = ae.B.shape[0]
     every = SplineFlexibility(

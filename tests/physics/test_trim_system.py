@@ -10,6 +10,7 @@ import pytest
 from mdao_trim.data import CASES, DATA
 from mdao_trim.model.aero import UnitSystem
 from mdao_trim.model.nastran import read_deck
+from mdao_trim.physics.spline_flexibility import spline_basis
 from mdao_trim.physics.trim_residual import trim_blocks
 from mdao_trim.physics.trim_system import SplineLoads, TrimSystem
 from mdao_trim.sol144 import Sol144Case
@@ -33,7 +34,8 @@ def parts(request):
 
 @pytest.fixture(scope="module")
 def system(parts):
-    return TrimSystem(*parts, SplineLoads(parts[0].b_l))
+    b_l = parts[0].b_l
+    return TrimSystem(*parts, SplineLoads(b_l, spline_basis(b_l)))
 
 
 def _counting(system, monkeypatch):
@@ -47,7 +49,7 @@ def _counting(system, monkeypatch):
 @pytest.mark.parametrize("trans", [False, True])
 def test_spline_load_takes_one_solve_and_equals_the_general_solve(system, trans, monkeypatch):
     """T^-1 B_l^T h (and T^-T): one K_ll solve instead of two, the same as the general
-    formula to 7.4e-14 of the largest (measured: Goland T^-T, the worst; wing box 8.3e-15);
+    formula to 5.9e-14 of the largest (measured: Goland, the worst; wing box 7.0e-15);
     h recovered from B_l^T h alone."""
     rng = np.random.default_rng(1)
     h = rng.normal(size=system.blocks.b_l.shape[0])
@@ -61,8 +63,8 @@ def test_spline_load_takes_one_solve_and_equals_the_general_solve(system, trans,
     t = system.S.solve(q_ss.T @ (b_l @ w), trans=1) if trans else q_ss @ system.S.solve(b_l @ w)
     general = w + q * system.k_ll.solve(b_l.T @ t)
     scale = np.abs(general).max()
-    assert np.abs(fast - general).max() < 7.4e-13 * scale
-    assert np.abs(expected - general).max() < 7.4e-13 * scale
+    assert np.abs(fast - general).max() < 5.9e-13 * scale
+    assert np.abs(expected - general).max() < 5.9e-13 * scale
 
 
 def test_other_loads_take_two_solves_and_zeros_none(system, monkeypatch):
@@ -79,11 +81,11 @@ def test_other_loads_take_two_solves_and_zeros_none(system, monkeypatch):
 
 def test_spline_loads_are_recognized_once_per_b_l(parts, system):
     """A system at another q (a sizing loop's next point) reuses the recognizer of the same
-    B_l: its pseudo-inverse is formed once."""
+    B_l: its Cholesky factor is formed once."""
     b_l = system.blocks.b_l
     load = b_l.T @ np.ones(b_l.shape[0])
     assert system.spline_load(load) is not None
-    kept = system.spline_loads._gram_pinv
+    kept = system.spline_loads._factor
     blocks, flexibility, q, free, labels = parts
     other = TrimSystem(blocks, flexibility, 0.5 * q, free, labels, system.spline_loads)
-    assert other.spline_load(load) is not None and other.spline_loads._gram_pinv is kept
+    assert other.spline_load(load) is not None and other.spline_loads._factor is kept
