@@ -41,7 +41,7 @@ def test_sum_equals_the_dense_sum(dtype):
     matrix = assemble_blocks(blocks, 66, scale=2.5)
     expected = _dense_sum(blocks, 66, 2.5)
     assert matrix.dtype == expected.dtype and matrix.has_canonical_format
-    assert np.abs(matrix.toarray() - expected).max() < 1e-14 * np.abs(expected).max()
+    assert np.abs(matrix.toarray() - expected).max() < 2.1e-15 * np.abs(expected).max()
 
 
 def test_zero_grid_pairs_are_not_stored():

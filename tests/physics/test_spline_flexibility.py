@@ -19,13 +19,14 @@ def _dependent(rng, n_basis=5, n_l=30):
 
 
 def test_basis_rows_reproduce_the_dependent_ones():
-    """B_l = P B_l[rows] to round-off with the independent rows only; a full-rank B_l, or one
-    whose dependence is only approximate (1e-8), keeps every row."""
+    """B_l = P B_l[rows] with the independent rows only, to 10x the measured 1.6e-16 of its
+    largest; a full-rank B_l, or one whose dependence is only approximate (1e-8), keeps every
+    row."""
     rng = np.random.default_rng(0)
     b_l = _dependent(rng)
     rows, p = spline_basis(b_l)
     assert rows.size == 5 and p.shape == (b_l.shape[0], 5)
-    assert abs(sp.csr_matrix(p) @ b_l[rows] - b_l).max() < 1e-14 * abs(b_l).max()
+    assert abs(sp.csr_matrix(p) @ b_l[rows] - b_l).max() < 1.6e-15 * abs(b_l).max()
     full = sp.csr_matrix(rng.normal(size=(4, 30)))
     near = b_l + sp.csr_matrix(1e-8 * rng.normal(size=b_l.shape))
     for matrix in (full, near):
