@@ -32,17 +32,19 @@ of the AIC's size); ``totals_evals``, compute_totals over one more model evaluat
 the memory bound ``bound_mb`` = 2 (factor + AIC) + 200 MB. The factor is SuperLU's L + U
 nonzeros x 12 bytes (or the dense n_l^2 of a small model), the AIC 8 n_boxes^2 bytes.
 
-By default the children run as a user's script does: OpenMDAO, with OPENMDAO_USE_MPI unset,
-imports mpi4py in ``om.Problem`` and petsc4py in ``compute_totals`` even in a serial run (41 MB
-and about 0.3 s of the totals stage, where they are installed). ``--serial-openmdao`` runs
-them with OPENMDAO_USE_MPI=0, which skips both; the table's header says which.
+By default the children run OpenMDAO as ``mdao-trim`` and the run_scripts do
+(`mdao_trim.cli.serial_openmdao`: OPENMDAO_USE_MPI=0 outside mpirun, unless it is set).
+``--openmdao-defaults`` runs them with the variable unset, as a script of your own that does
+not set it: OpenMDAO then imports mpi4py in ``om.Problem`` and petsc4py in ``compute_totals``
+even in a serial run (41 MB and 0.3 - 0.7 s of the totals stage, where they are installed).
+The table's header says which.
 
 Printed: a table and the issue's targets, met or not. Nothing is asserted, and no time
 anywhere. ``--json OUT`` writes the rows, which ``scaling.py --aircraft OUT`` fits. README
 ("Aircraft scale") and docs/scale.md have the numbers.
 
 Run ``python benchmarks/aircraft_scale.py [--json OUT] [--max-dof 100000]
-[--cases goland aerobeam freedom ha144f wingbox] [--serial-openmdao]``.
+[--cases goland aerobeam freedom ha144f wingbox] [--openmdao-defaults]``.
 """
 
 import os
@@ -68,6 +70,7 @@ from _timing import Stages, peak_rss_gb  # noqa: E402
 from make_wingbox import write_wingbox  # noqa: E402
 from sol144_wingbox import SI, floor  # noqa: E402
 
+from mdao_trim.cli import serial_openmdao  # noqa: E402
 from mdao_trim.components.trim_inputs import trim_inputs  # noqa: E402
 from mdao_trim.data import CASES  # noqa: E402
 from mdao_trim.groups.flap_schedule import FlapSchedulePoint  # noqa: E402
@@ -199,9 +202,11 @@ def measure(name, path) -> dict:
     return row
 
 
-def child(name, max_dof, tmp) -> dict:
+def child(name, max_dof, tmp, defaults=False) -> dict:
     """The child process: write a generated deck (before the baseline RSS, not timed), then
-    `measure` the case into ``tmp/NAME.json``."""
+    `measure` the case into ``tmp/NAME.json``. ``defaults``: OpenMDAO's MPI imports kept."""
+    if not defaults:
+        serial_openmdao()
     generated = {n: (dof, mesh) for n, dof, mesh in wingboxes(max_dof)}
     if name in generated:
         dof, mesh = generated[name]
@@ -215,11 +220,14 @@ def child(name, max_dof, tmp) -> dict:
     return row
 
 
-def run_child(name, max_dof, tmp, serial=False) -> dict:
+def run_child(name, max_dof, tmp, defaults=False) -> dict:
     """`child` in a new process (cold; its peak is its own, `peak_rss_gb`); a failure is a
-    row with its stderr's last line. ``serial``: OPENMDAO_USE_MPI=0 in the child."""
+    row with its stderr's last line. ``defaults``: OPENMDAO_USE_MPI unset in the child."""
     argv = [sys.executable, __file__, "--case", name, "--max-dof", str(max_dof), "--tmp", tmp]
-    env = os.environ | ({"OPENMDAO_USE_MPI": "0"} if serial else {})
+    env = dict(os.environ)
+    if defaults:
+        argv.append("--openmdao-defaults")
+        env.pop("OPENMDAO_USE_MPI", None)
     done = subprocess.run(argv, capture_output=True, text=True, env=env)
     if done.returncode:
         last = (done.stderr.strip().splitlines() or ["no stderr"])[-1]
@@ -271,12 +279,13 @@ def main(argv=None):
     parser.add_argument("--max-dof", type=int, default=100_000, help="largest generated case")
     parser.add_argument("--cases", nargs="+", choices=[*DECKS, "wingbox"],
                         default=[*DECKS, "wingbox"])  # fmt: skip
-    parser.add_argument("--serial-openmdao", action="store_true", help="OPENMDAO_USE_MPI=0")
+    unset = "OPENMDAO_USE_MPI unset (OpenMDAO imports mpi4py, petsc4py)"
+    parser.add_argument("--openmdao-defaults", action="store_true", help=unset)
     for hidden in ("--case", "--tmp"):  # the child's
         parser.add_argument(hidden, help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.case:
-        return child(args.case, args.max_dof, args.tmp)
+        return child(args.case, args.max_dof, args.tmp, args.openmdao_defaults)
     names = []
     for name in [c for c in DECKS if c in args.cases]:
         if DECKS[name][0].exists():
@@ -288,9 +297,9 @@ def main(argv=None):
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for name in names:
-            rows.append(run_child(name, args.max_dof, tmp, args.serial_openmdao))
+            rows.append(run_child(name, args.max_dof, tmp, args.openmdao_defaults))
             print(f"  {name}: {rows[-1].get('total_s', rows[-1].get('note'))}", flush=True)
-    mpi = "OPENMDAO_USE_MPI=0" if args.serial_openmdao else "OpenMDAO's MPI / PETSc imports"
+    mpi = "OpenMDAO's MPI / PETSc imports" if args.openmdao_defaults else "OPENMDAO_USE_MPI=0"
     print(f"seconds by stage, one BLAS thread, each case a cold process (cpus {os.cpu_count()};"
           f" {mpi}); peak and bound MB; evals: compute_totals / one model evaluation")  # fmt: skip
     print(table(rows))

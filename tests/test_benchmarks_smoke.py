@@ -1,5 +1,6 @@
 """Smoke tests of the benchmarks at their smallest size: they run and print; no timing asserts."""
 
+import importlib.util
 import json
 import sys
 from pathlib import Path
@@ -59,16 +60,21 @@ def test_scaling_at_the_smallest_sizes(monkeypatch, capsys):
     assert "one flap adds" in capsys.readouterr().out
 
 
-@pytest.mark.parametrize("serial", [False, True])
-def test_aircraft_scale_at_the_smallest_size(tmp_path, capsys, serial):
+@pytest.mark.parametrize("defaults", [False, True])
+def test_aircraft_scale_at_the_smallest_size(tmp_path, capsys, monkeypatch, defaults):
+    monkeypatch.delenv(
+        "OPENMDAO_USE_MPI", raising=False
+    )  # the tests' own; the child sets it as the CLI does
     out = tmp_path / "rows.json"
     argv = ["--cases", "wingbox", "--max-dof", "2000", "--json", str(out)]
-    aircraft_scale.main(argv + (["--serial-openmdao"] if serial else []))
+    aircraft_scale.main(argv + (["--openmdao-defaults"] if defaults else []))
     printed = capsys.readouterr().out
-    assert ("OPENMDAO_USE_MPI=0" in printed) == serial and "tot/fl" in printed
+    assert ("OPENMDAO_USE_MPI=0" in printed) != defaults and "tot/fl" in printed
     (row,) = json.loads(out.read_text())["rows"]
-    if serial:  # the child's OpenMDAO imported no MPI
+    if not defaults:  # the child's OpenMDAO imported no MPI
         assert row["mpi4py_imported"] is False
+    elif importlib.util.find_spec("mpi4py"):  # OpenMDAO's own default imports it
+        assert row["mpi4py_imported"] is True
     assert row["case"] == "wingbox-2k" and row["boxes"] == 2000
     assert row["n_flaps"] == 20 and row["n_sizing"] == 100
     timed = ("read_s", "factor_s", "aero_s", "totals_s", "floor_s", "eval_s")

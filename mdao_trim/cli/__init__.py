@@ -9,10 +9,13 @@ Bad input (an option, a path, a deck, an input file) ends the run with exit stat
 line on standard error, ``mdao-trim CMD: error: ...``, before any output file is written. The
 package's warnings (a trim outside the linear range, Mach above 0.95) follow a successful run's
 results on standard error as ``mdao-trim CMD: warning: ...``.
+
+Outside mpirun the command runs OpenMDAO serially (`serial_openmdao`).
 """
 
 import argparse
 import importlib
+import os
 import signal
 import sys
 import warnings
@@ -21,6 +24,25 @@ from pathlib import Path
 _PACKAGE = Path(__file__).resolve().parents[1]
 
 SUBCOMMANDS = ("idrag", "sol144", "static", "study", "stability", "n2", "report")
+WITHOUT_OPENMDAO = ("idrag", "static")  # they import no OpenMDAO: nothing to set up
+
+
+def serial_openmdao():
+    """Set ``OPENMDAO_USE_MPI=0`` in this process unless it is set or OpenMDAO detects an MPI
+    launcher (`openmdao.utils.mpi.under_mpi`: mpirun, srun, ... of more than one process).
+
+    With the variable unset, OpenMDAO imports mpi4py in every ``om.Problem`` and petsc4py in
+    every ``compute_totals`` where they are installed, even in a serial run: 41 MB and about
+    0.35 s of a cold process (docs/scale.md). Under mpirun nothing changes, so a parallel
+    multipoint run keeps MPI. A process of ours only: a library import leaves the environment
+    alone (a script's own ``mpirun`` children would inherit it).
+    """
+    if "OPENMDAO_USE_MPI" in os.environ:
+        return
+    from openmdao.utils.mpi import under_mpi
+
+    if not under_mpi():
+        os.environ["OPENMDAO_USE_MPI"] = "0"
 
 
 class ArgumentParser(argparse.ArgumentParser):
@@ -62,6 +84,8 @@ def main(argv=None):
         args = build_parser().parse_args(argv)
     except SystemExit as exc:  # --help (0) or a usage error (2), already printed
         return exc.code
+    if args.command not in WITHOUT_OPENMDAO:
+        serial_openmdao()
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("default")
         try:

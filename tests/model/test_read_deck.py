@@ -64,3 +64,28 @@ def test_a_binary_deck_is_not_text(tmp_path):
     (tmp_path / "a.bdf").write_bytes(b"\x7fELF\x02\x01\x00\x00")
     with pytest.raises(ValueError, match="a.bdf: not a text deck"):
         read_deck(tmp_path / "a.bdf")
+
+
+@pytest.mark.parametrize("enabled", [True, False])
+def test_reading_pauses_the_garbage_collector_and_restores_it(tmp_path, monkeypatch, enabled):
+    import gc
+
+    import mdao_trim.model.nastran as nastran
+
+    seen = []
+    read_cards = nastran.read_cards
+
+    def spy(path):
+        seen.append(gc.isenabled())
+        return read_cards(path)
+
+    monkeypatch.setattr(nastran, "read_cards", spy)
+    (gc.enable if enabled else gc.disable)()
+    try:
+        read_deck(GOLAND_DECK)
+        assert seen == [False] and gc.isenabled() == enabled
+        with pytest.raises(FileNotFoundError):  # restored after a failed read too
+            read_deck(tmp_path / "missing.bdf")
+        assert seen == [False, False] and gc.isenabled() == enabled
+    finally:
+        gc.enable()

@@ -12,7 +12,13 @@ from pathlib import Path
 from mdao_trim.model.aero import AeroModel, UnitSystem
 from mdao_trim.model.nastran.aero import read_aero
 from mdao_trim.model.nastran.monitor import read_monitor_points
-from mdao_trim.model.nastran.reading import LOG, _pynastran, check_includes, read_cards
+from mdao_trim.model.nastran.reading import (
+    LOG,
+    _pynastran,
+    check_includes,
+    collection_paused,
+    read_cards,
+)
 from mdao_trim.model.nastran.structure import read_structure
 from mdao_trim.model.nastran.trim_cards import param_value
 from mdao_trim.model.structure import Structure
@@ -148,6 +154,7 @@ def _selected_trims(bdf_model, subcase=None):
     return {int(s.get_parameter("TRIM")[0]) for s in cases.values() if s.has_parameter("TRIM")[0]}
 
 
+@collection_paused
 def read_deck(path, units=FT_LBF, subcase=None):
     """Read a SOL 144 deck: aerodynamics, structure, splines, trim cases, case control.
 

@@ -16,6 +16,7 @@ from mdao_trim.model.cards import StaticLoad, StaticSubcase
 from mdao_trim.model.nastran import _pynastran, read_cards
 from mdao_trim.model.nastran.coordinates import coordinate_system, point_axes
 from mdao_trim.model.nastran.elements import missing_materials
+from mdao_trim.model.nastran.reading import collection_paused
 from mdao_trim.model.nastran.structure import read_structure
 from mdao_trim.model.nastran.unsupported import summarize
 from mdao_trim.model.structure import Structure
@@ -31,6 +32,7 @@ class StaticDeck:
     title: str = ""
 
 
+@collection_paused
 def read_static(path) -> StaticDeck:
     """Read a NASTRAN deck for linear statics (any SOL: its structure, SPCs and loads).
 
