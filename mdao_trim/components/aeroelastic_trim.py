@@ -212,8 +212,10 @@ class AeroelasticTrim(om.ImplicitComponent):
                 d_residuals["trim_free"] += r_b
             return
         r_l, r_b = d_residuals["u_l"], self._residual_b(d_residuals)
-        g_u, g_x = blocks.residual_transpose(k_ll, q, r_l, r_b)
-        if "u_l" in d_outputs:
+        # OpenMDAO's block solvers leave the states out of the scope of a reverse product
+        states = "u_l" in d_outputs
+        g_u, g_x = blocks.residual_transpose(k_ll, q, r_l, r_b, states)
+        if states:
             d_outputs["u_l"] += g_u
         if self._free and "trim_free" in d_outputs:
             d_outputs["trim_free"] += g_x[self._free]

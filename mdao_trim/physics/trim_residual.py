@@ -62,12 +62,14 @@ class TrimBlocks(NamedTuple):
         top = k_ll @ u - q * (self.b_l.T @ (self.Q_ss @ z + self.L @ x)) + self.F_l @ x
         return top, q * (self.H_s @ z + self.H_x @ x) + self.H_0 @ x
 
-    def residual_transpose(self, k_ll, q, r_l, r_b):
+    def residual_transpose(self, k_ll, q, r_l, r_b, states=True):
         """(J_u^T, J_x^T) products of adjoint residuals ``(r_l, r_b)``: the reverse mode of
-        `residual` (K_ll symmetric)."""
+        `residual` (K_ll symmetric). ``states`` False: J_u^T is None (not formed; a reverse
+        product whose states are out of scope needs J_x^T only, and J_u^T is a K_ll product)."""
         z = self.b_l @ r_l
-        spline = q * (self.H_s.T @ r_b - self.Q_ss.T @ z)
-        g_u = k_ll @ r_l + self.b_l.T @ spline
+        g_u = None
+        if states:
+            g_u = k_ll @ r_l + self.b_l.T @ (q * (self.H_s.T @ r_b - self.Q_ss.T @ z))
         g_x = self.F_l.T @ r_l - q * (self.L.T @ z) + (q * self.H_x + self.H_0).T @ r_b
         return g_u, g_x
 
