@@ -97,7 +97,11 @@ class LineStress(om.ExplicitComponent):
     the l-set deformation, as the uniaxial stress states ``stresses`` (n_rows, 3) = (sigma,
     0, 0) [force/length**2] that `VonMisesFailure` takes (their von Mises stress is |sigma|).
 
-    The map is linear and constant (``R`` of the a-set, its l columns): declared once.
+    Without sizing variables that move them (`LineStresses.moving`: PBARL / PBEAML DIMi, a
+    shear-flexible PBAR) the map is linear and constant (``R`` of the a-set, its l columns):
+    declared once. With them, ``sigma = R(x) u_a`` and the input ``property_sizing`` (n_x,)
+    [the deck units of each field]: d/du_l is R(x) on a pattern that holds at every x, d/dx
+    the complex step of the recovery (`LineStresses.jacobian_x`).
 
     Options
     -------
@@ -105,8 +109,8 @@ class LineStress(om.ExplicitComponent):
     l : ndarray of int
     units : UnitSystem
     property_sizing : PropertySizing, optional
-        The sizing of the point: refused where it moves these stresses at a given deformation
-        (`LineStresses.check_sizing`), which the constant map would not differentiate.
+        The sizing of the point: its variables must be those of ``stresses`` when any of them
+        moves these stresses at a given deformation (`LineStresses.check_sizing`).
     """
 
     def initialize(self):
@@ -120,18 +124,58 @@ class LineStress(om.ExplicitComponent):
         sizing = self.options["property_sizing"]
         if sizing is not None:
             op.check_sizing(sizing.variables)
-        self._r = sp.csr_matrix(op.R[:, l])
-        n = self._r.shape[0]
+        n = len(op.rows)
         self.add_input("u_l", np.zeros(l.size), desc="l-set deformation (deck length, rad)")
         self.add_output("stresses", np.zeros((n, 3)), units=self.options["units"].pressure,
                         desc="(longitudinal stress, 0, 0) of each recovery point")  # fmt: skip
-        coo = self._r.tocoo()
-        self.declare_partials("stresses", "u_l", rows=3 * coo.row, cols=coo.col, val=coo.data)
+        self._sized = bool(op.moving)
+        if not self._sized:
+            coo = sp.csr_matrix(op.R[:, l]).tocoo()
+            self.declare_partials("stresses", "u_l", rows=3 * coo.row, cols=coo.col, val=coo.data)
+            return
+        if sizing is None or [v.name for v in sizing.variables] != [v.name for v in op.variables]:
+            raise ValueError(
+                f"{self.msginfo}: the line stresses follow sizing variables; give the "
+                "PropertySizing of those variables as the property_sizing option"
+            )
+        self.add_input("property_sizing", sizing.values, desc="property fields (deck units)")
+        # the a-set pattern on the l-set columns (u_r = 0)
+        rows, cols = op.jacobian_pattern()
+        column = np.full(op.R.shape[1], -1)
+        column[l] = np.arange(l.size)
+        on_l = column[cols] >= 0
+        self._u_pattern = rows[on_l], cols[on_l]
+        self.declare_partials("stresses", "u_l", rows=3 * rows[on_l], cols=column[cols[on_l]])
+        # a variable moves the rows of its property only
+        mask = np.zeros((n, op.n_x), dtype=bool)
+        for i in op.moving:
+            mask[:, i] = op.row_pids == op.variable_pids[i]
+        self._x_pattern = np.nonzero(mask)
+        self.declare_partials("stresses", "property_sizing", rows=3 * self._x_pattern[0],
+                              cols=self._x_pattern[1])  # fmt: skip
+
+    def _u_a(self, inputs):
+        u = np.zeros(self.options["stresses"].R.shape[1], dtype=inputs["u_l"].dtype)
+        u[self.options["l"]] = inputs["u_l"]
+        return u
 
     def compute(self, inputs, outputs):
-        stresses = np.zeros((self._r.shape[0], 3), dtype=inputs["u_l"].dtype)
-        stresses[:, 0] = self._r @ inputs["u_l"]
+        op = self.options["stresses"]
+        x = inputs["property_sizing"] if self._sized else None
+        sigma = op.stresses(self._u_a(inputs), x)
+        stresses = np.zeros((len(op.rows), 3), dtype=sigma.dtype)
+        stresses[:, 0] = sigma
         outputs["stresses"] = stresses
+
+    def compute_partials(self, inputs, partials):
+        if not self._sized:
+            return
+        op, x = self.options["stresses"], inputs["property_sizing"]
+        r = op.matrix(x)
+        partials["stresses", "u_l"] = np.asarray(r[self._u_pattern]).ravel()
+        partials["stresses", "property_sizing"] = op.jacobian_x(self._u_a(inputs), x)[
+            self._x_pattern
+        ]
 
 
 class VonMisesFailure(om.ExplicitComponent):

@@ -271,7 +271,7 @@ def cbeam_forces(xa, xb, v, wa, wb, E, G, st: BeamStations, u, pa=None, pb=None,
     length, gamma = _gamma(xa, xb, v, wa, wb, 14 if warping else 12)
     st = _broadcast(st, length, E, G)
     k = cbeam_local_stiffness(length, E, G, st, pa, pb, warping=warping, n_gauss=n_gauss)
-    pbl = (k @ (gamma @ np.asarray(u, dtype=float)[..., None]))[..., 6:12, 0][..., None, :]
+    pbl = (k @ (gamma @ np.asarray(u)[..., None]))[..., 6:12, 0][..., None, :]
     arm = np.asarray(length)[..., None] * (1.0 - st.xxb)  # from the station to end B
     na = _stations_neutral_axis(st)
     n = pbl[..., 0]
@@ -288,8 +288,8 @@ def beam_stress(forces, st: BeamStations, points) -> np.ndarray:
 
     ``points`` (..., m, 4, 2): C, D, E, F about the shear centre (PBEAM Ci..Fi); (..., m, 6).
     """
-    f = np.asarray(forces, dtype=float)
-    pts = np.asarray(points, dtype=float)
+    f = np.asarray(forces)  # real, or complex for a sizing step
+    pts = np.asarray(points)
     st = _broadcast(st, f[..., 0, 0], pts[..., 0, 0, 0])
     na = _stations_neutral_axis(st)[..., None, :]
     y, z = pts[..., 0] - na[..., 0], pts[..., 1] - na[..., 1]

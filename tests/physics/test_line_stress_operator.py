@@ -15,7 +15,7 @@ from mdao_trim.physics.property_sizing import PropertySizing
 from mdao_trim.physics.stress_recovery import basic_displacements, stress_tables
 from mdao_trim.static_analysis import StaticCase
 from tests.optional import needs_shared, shared_model
-from tests.physics.test_property_sizing_bars import _read
+from tests.physics.test_property_sizing_bars import _central, _read
 
 
 def _expected(tables):
@@ -86,16 +86,17 @@ def test_trimmed_stringer_stresses_of_the_wing_box():
 
 def test_sizing_that_moves_the_stresses_is_refused(tmp_path):
     """PBARL / PBEAML DIMi (the recovery points move) and the PBAR fields of a shear-flexible
-    bar (K1, K2: 6.1e-3 at a given deformation, test_bar_recovery) change the line stresses
-    that R keeps: refused, naming the field, by `LineStresses` and by `LineStress`'s set-up.
-    A PBAR of blank K1, K2 passes (1.6e-16), and so does a PBARL whose elements are not in
-    the stresses. (PBAR 90 without its I12, which makes NASTRAN ignore K1, K2.)"""
+    bar (K1, K2: 6.1e-3 at a given deformation, test_bar_recovery) change the line stresses:
+    an operator built without them as its variables (R the deck's) refuses them, naming the
+    field, and so does `LineStress`'s set-up. A PBAR of blank K1, K2 passes (1.6e-16), and so
+    does a PBARL whose elements are not in the stresses. (PBAR 90 without its I12, which
+    makes NASTRAN ignore K1, K2.)"""
     s, fe = _read(tmp_path, edit=lambda properties: setattr(properties[90], "i12", 0.0))
     assert s.properties[90]["K1"] == 0.8
     op = LineStresses(s, fe)
     op.check_sizing(parse_variables(s, [("PBAR", 91, f) for f in ("A", "I1", "I2", "J")])[0])
     refused = {
-        ("PBARL", 10, "DIM1"): "PBARL 10 DIM1 sized: .* recovery points C..F move",
+        ("PBARL", 10, "DIM1"): "PBARL 10 DIM1 sized: .* recovery points C..F move.*variables=",
         ("PBEAML", 50, "DIM2"): "PBEAML 50 DIM2 sized: .* recovery points C..F move",
         ("PBAR", 90, "J"): "PBAR 90 J sized: .* shear-flexible",
     }
@@ -111,3 +112,50 @@ def test_sizing_that_moves_the_stresses_is_refused(tmp_path):
     problem.model.add_subsystem("line", component)
     with pytest.raises(ValueError, match="PBARL 11 DIM2 sized"):
         problem.setup()
+
+
+SIZED = [("PBARL", 11, f"DIM{i}") for i in range(1, 5)]  # TYPE BOX
+SIZED += [("PBEAML", 58, f"DIM{i}") for i in range(1, 5)]
+SIZED += [("PBAR", 90, f) for f in ("A", "I1", "J")] + [("PBAR", 91, "I1")]
+
+
+def shear_flexible(properties):
+    """PBAR 90 without I12 (its K1, K2 then count) and with stress points C..F off its axis."""
+    bar = properties[90]
+    bar.i12 = 0.0
+    bar.c1, bar.c2, bar.d1, bar.d2 = 0.01, 0.02, -0.01, 0.015
+    bar.e1, bar.e2, bar.f1, bar.f2 = -0.012, -0.02, 0.011, -0.01
+
+
+def sized_line_stresses(tmp_path):
+    """The cantilever's line stresses following `SIZED`, its sizing and the values."""
+    s, fe = _read(tmp_path, edit=shear_flexible)
+    sizing = PropertySizing(s, fe, SIZED)
+    return LineStresses(s, fe, variables=sizing.variables), sizing
+
+
+def test_sized_line_stresses_follow_the_sections_exactly(tmp_path):
+    """With PBARL BOX DIM1-4, PBEAML DIM1-4 and a shear-flexible PBAR's A, I1, J as its
+    variables, R follows x (a PBAR 91 of blank K stays), and ``jacobian_x`` (complex step)
+    equals fourth-order central differences of the stresses at 5 % off the deck's sizing to
+    2.2e-12 of max |sigma| / x_j: 10x the worst measured (2.2e-13, the differences' roundoff)."""
+    op, sizing = sized_line_stresses(tmp_path)
+    assert op.moving == list(range(11))
+    x = 1.05 * sizing.values
+    u = np.random.default_rng(5).standard_normal(op.R.shape[1]) * 1e-3
+    jacobian = op.jacobian_x(u, x)
+    assert not jacobian[:, 11].any()
+    for j in range(op.n_x):
+        d = np.zeros_like(x)
+        d[j] = x[j]
+        central = _central(lambda xx: op.stresses(u, xx), x, d) / x[j]
+        scale = np.abs(op.stresses(u, x)).max() / x[j]
+        assert np.abs(jacobian[:, j] - central).max() <= 2.2e-12 * scale, op.variables[j].name
+    assert op.matrix() is op.R and op.matrix(sizing.values) is not op.R
+    # one recovery at x, or R probed at x: 4.0e-16 of the largest apart (measured, 5 sizings)
+    sigma = op.stresses(u, x)
+    assert np.abs(op.matrix(x) @ u - sigma).max() <= 4e-15 * np.abs(sigma).max()
+    # R's entries at any sizing lie on the pattern its component declares
+    r = op.matrix(x).tocoo()
+    pattern = set(zip(*op.jacobian_pattern(), strict=True))
+    assert set(zip(r.row.tolist(), r.col.tolist(), strict=True)) <= pattern
