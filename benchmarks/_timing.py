@@ -27,9 +27,26 @@ class NoGarbageCollection:
         gc.enable()
 
 
+WARMUP_S = 0.5
+"""Untimed repeats first: at least one, and at least this long. In a fresh process on this VM
+the first ~10 design points of a small model run 40 - 70 % slower than the rest (a loop of
+100 boxes: 9 - 10 ms, then 5.5 ms, with the same work; the heap's first pages and the huge
+pages the kernel collapses in the background), which a single warm-up left in the median of
+the first size measured. Every code gets the same rule: a 1 s OpenAeroStruct point is warmed
+up once, a 6 ms loop point ~80 times."""
+
+
+def _warm_up(call):
+    """Run ``call()`` at least once and for at least `WARMUP_S` seconds."""
+    start = time.perf_counter()
+    call()
+    while time.perf_counter() - start < WARMUP_S:
+        call()
+
+
 def median_time(func, repeats):
-    """Median wall time of ``func()`` over ``repeats`` calls after one warm-up call."""
-    func()
+    """Median wall time of ``func()`` over ``repeats`` calls after the `_warm_up`."""
+    _warm_up(func)
     times = []
     for _ in range(repeats):
         with NoGarbageCollection():
@@ -43,9 +60,10 @@ def median_analysis_and_totals(analysis, totals, repeats, prepare=None):
     """Median (analysis, totals) seconds, each repeat an analysis then its totals.
 
     With ``prepare``, each repeat runs ``analysis(prepare())`` and ``prepare`` is not timed.
+    The repeats follow the `_warm_up`.
     """
-    runs = []
-    for i in range(repeats + 1):  # the first run is the warm-up
+
+    def run():
         argument = prepare() if prepare else None
         with NoGarbageCollection():
             start = time.perf_counter()
@@ -53,8 +71,10 @@ def median_analysis_and_totals(analysis, totals, repeats, prepare=None):
             middle = time.perf_counter()
             totals(problem)
             end = time.perf_counter()
-        if i:
-            runs.append((middle - start, end - middle))
+        return middle - start, end - middle
+
+    _warm_up(run)
+    runs = [run() for _ in range(repeats)]
     return tuple(float(v) for v in np.median(runs, axis=0))
 
 

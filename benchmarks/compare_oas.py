@@ -4,7 +4,8 @@ The wing of ``_wings.py`` (rectangular, semi-span 20 ft, chord 6 ft, M 0.7, q 32
 15417 Pa, EI 2.365e7 lbf ft^2, GJ 2.39e6 lbf ft^2) at matched VLM meshes (OAS "panels" = its
 spanwise x chordwise panels of the half wing = our boxes). For each size, every run a cold
 start (new model, problem, set-up: nothing cached), the median of ``--repeats`` runs after a
-warm-up, one BLAS thread, the garbage collector off during a timed run (as ``timeit``):
+warm-up (`_timing.WARMUP_S`: at least one run and 0.5 s, the same rule for both codes), one
+BLAS thread, the garbage collector off during a timed run (as ``timeit``):
 
 * aero: rigid analysis (ours: ``RigidAeroPoint``; OAS: ``Geometry`` + ``AeroPoint``);
 * aeroelastic: model to converged analysis (ours: from the parsed deck, i.e. the plain-data
@@ -114,7 +115,8 @@ def ours_new_design(problem, rng):
 
 def median_loop(problem, new_design, totals, repeats):
     """Median (analysis, totals) seconds of one more design point of the set-up ``problem``:
-    ``new_design(problem, rng)``, ``run_model`` and ``totals`` (after a warm-up point)."""
+    ``new_design(problem, rng)``, ``run_model`` and ``totals`` (after `_timing.WARMUP_S` of
+    untimed points)."""
     rng = np.random.default_rng(0)
 
     def analysis():

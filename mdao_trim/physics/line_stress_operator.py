@@ -125,14 +125,18 @@ class LineStresses:
             return "the bar is shear-flexible (K1, K2 given): its end moments follow it"
         return ""
 
-    def _structure_at(self, x):
-        """The structure with the properties of the moving variables at ``x`` (real or
-        complex)."""
+    def _moving_by_pid(self) -> dict:
+        """{property id: its moving variables' indices in x}."""
         by_pid = {}
         for i in self.moving:
             by_pid.setdefault(self.variables[i].pid, []).append(i)
+        return by_pid
+
+    def _structure_at(self, x):
+        """The structure with the properties of the moving variables at ``x`` (real or
+        complex)."""
         props = dict(self.structure.properties)
-        for pid, index in by_pid.items():
+        for pid, index in self._moving_by_pid().items():
             chosen = [self.variables[i] for i in index]
             props[pid] = with_values(props[pid], chosen, [x[i] for i in index])
         return replace(self.structure, properties=props)
@@ -178,9 +182,7 @@ class LineStresses:
         x = np.asarray(x, dtype=float)
         out = np.zeros((len(self.rows), self.n_x))
         u_g = (self._t_ga @ u_a).reshape(-1, 6)
-        by_pid = {}
-        for i in self.moving:
-            by_pid.setdefault(self.variables[i].pid, []).append(i)
+        by_pid = self._moving_by_pid()
         for k in range(max((len(v) for v in by_pid.values()), default=0)):
             stepped = {pid: index[k] for pid, index in by_pid.items() if k < len(index)}
             shifted, steps = x.astype(complex), {}
