@@ -97,3 +97,14 @@ def test_coupled_mass_keeps_the_rigid_body_mass(deck):
     np.testing.assert_allclose(coupled.cg, lumped.cg, atol=1e-14)
     # the 1 m square of 27 kg: consistent I_zz about its centre m/6, lumped corners m/2
     assert lumped.IS[2, 2] - coupled.IS[2, 2] == pytest.approx(27.0 / 3.0, rel=1e-12)
+
+
+def test_a_thermal_subcase_is_named_as_not_applied(tmp_path):
+    """TEMPERATURE(BOTH) (a plain TEMPERATURE) in subcase 2: warned as not applied, naming
+    the subcase; subcase 1 (mechanical) is not named."""
+    path = tmp_path / "thermal.bdf"
+    path.write_text(DECK.replace("SUBCASE 2\n", "SUBCASE 2\n  TEMPERATURE = 5\n", 1))
+    with pytest.warns(UserWarning) as caught:
+        read_static(path)
+    messages = [str(w.message) for w in caught]
+    assert len(messages) == 1 and "subcase 2 selects TEMPERATURE(BOTH) = 5" in messages[0]

@@ -1,6 +1,8 @@
 """``read_deck`` on bad decks (#16 defects 5, 6, 8): named errors, nothing on stdout or on disk."""
 
+import gc
 import logging
+import warnings
 
 import pytest
 
@@ -68,8 +70,6 @@ def test_a_binary_deck_is_not_text(tmp_path):
 
 @pytest.mark.parametrize("enabled", [True, False])
 def test_reading_pauses_the_garbage_collector_and_restores_it(tmp_path, monkeypatch, enabled):
-    import gc
-
     import mdao_trim.model.nastran as nastran
 
     seen = []
@@ -89,3 +89,19 @@ def test_reading_pauses_the_garbage_collector_and_restores_it(tmp_path, monkeypa
         assert seen == [False, False] and gc.isenabled() == enabled
     finally:
         gc.enable()
+
+
+def test_thermal_loads_are_named_as_not_applied(tmp_path):
+    """A subcase's TEMPERATURE(LOAD) (or TEMP(LOAD), TEMPERATURE(BOTH)) is not applied: the
+    reader warns naming the subcase and the set, and reads the deck (its mechanical loads)."""
+    text = GOLAND_DECK.read_text()
+    deck = tmp_path / "thermal.bdf"
+    deck.write_text(text.replace("  TRIM = 1", "  TRIM = 1\n  TEMP(LOAD) = 9", 1))
+    with pytest.warns(UserWarning, match=r"subcase 1 selects TEMPERATURE\(LOAD\) = 9, which is "
+                      r"not applied \(thermal loads are not supported\)"):  # fmt: skip
+        thermal = read_deck(deck)
+    assert [c.trim_id for c in thermal.trim_cases] == [1]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # TEMPERATURE(INITIAL) alone loads nothing
+        deck.write_text(text.replace("  TRIM = 1", "  TRIM = 1\n  TEMP(INIT) = 9", 1))
+        read_deck(deck)

@@ -18,6 +18,7 @@ from mdao_trim.model.nastran.reading import (
     check_includes,
     collection_paused,
     read_cards,
+    warn_thermal_loads,
 )
 from mdao_trim.model.nastran.structure import read_structure
 from mdao_trim.model.nastran.trim_cards import param_value
@@ -103,6 +104,7 @@ def _selection(bdf_model, subcase_id, subcase, path):
     trim_id = get("TRIM")
     if trim_id is None:
         raise ValueError(f"{path.name}: subcase {subcase_id} selects no TRIM")
+    warn_thermal_loads(subcase, subcase_id, path)
     checks = (
         ("TRIM", trim_id, bdf_model.trims),
         ("SPC", get("SPC"), {**bdf_model.spcs, **bdf_model.spcadds}),

@@ -12,10 +12,29 @@ import gc
 import io
 import logging
 import traceback
+import warnings
 from contextlib import contextmanager, redirect_stdout
 from pathlib import Path
 
 LOG = logging.getLogger("mdao_trim.model.nastran")
+THERMAL_LOADS = ("TEMPERATURE(LOAD)", "TEMPERATURE(BOTH)")
+"""Case-control selections of thermal loads (pyNastran's names; TEMP(LOAD) and a plain
+TEMPERATURE read as these)."""
+
+
+def warn_thermal_loads(case, subcase_id, path):
+    """Warn that the subcase's thermal loads (`THERMAL_LOADS`) are not applied: the solution
+    holds its mechanical loads alone, so it differs from NASTRAN's wherever the deck's
+    temperatures strain the structure."""
+    selected = [f"{name} = {case.get_parameter(name)[0]}" for name in THERMAL_LOADS
+                if case is not None and case.has_parameter(name)[0]]  # fmt: skip
+    if selected:
+        warnings.warn(
+            f"{Path(path).name}: subcase {subcase_id} selects {', '.join(selected)}, which is "
+            "not applied (thermal loads are not supported): its displacements and stresses "
+            "are those of its mechanical loads alone",
+            stacklevel=3,
+        )
 
 
 def collection_paused(reader):

@@ -16,7 +16,7 @@ from mdao_trim.model.cards import StaticLoad, StaticSubcase
 from mdao_trim.model.nastran import _pynastran, read_cards
 from mdao_trim.model.nastran.coordinates import coordinate_system, point_axes
 from mdao_trim.model.nastran.elements import missing_materials
-from mdao_trim.model.nastran.reading import collection_paused
+from mdao_trim.model.nastran.reading import collection_paused, warn_thermal_loads
 from mdao_trim.model.nastran.structure import read_structure
 from mdao_trim.model.nastran.unsupported import summarize
 from mdao_trim.model.structure import Structure
@@ -87,6 +87,7 @@ def _subcase(bdf_model, sid, case, structure, bad) -> StaticSubcase:
     load = StaticLoad()
     if get("LOAD") is not None:
         load = subcase_load(bdf_model, int(get("LOAD")), sid, structure, bad)
+    warn_thermal_loads(case, sid, bdf_model.bdf_filename)
     label = get("LABEL") or get("SUBTITLE") or ""
     return StaticSubcase(sid, str(label), spc, load)
 
