@@ -1,6 +1,7 @@
 """``serial_openmdao``: the command runs OpenMDAO without MPI outside mpirun, and leaves a
 user's setting and a launcher's run alone."""
 
+import importlib.util
 import json
 import os
 import subprocess
@@ -10,6 +11,7 @@ import openmdao.utils.mpi as om_mpi
 import pytest
 
 from mdao_trim.cli import serial_openmdao
+from tests.optional import unavailable
 from tests.snapshots import GOLAND_DECK
 
 LAUNCHERS = ("OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "MPI_LOCALNRANKS", "SLURM_NTASKS", "MP_PROCS")
@@ -42,8 +44,14 @@ def test_the_users_setting_stays(no_mpi_env):
 
 
 def test_a_command_imports_no_mpi4py_in_openmdao():
-    # OpenMDAO with the variable unset imports mpi4py in om.Problem where it is installed
-    pytest.importorskip("mpi4py", reason="mpi4py is the optional 'mpi' extra")
+    # OpenMDAO with the variable unset imports mpi4py in om.Problem where it is installed: the
+    # check needs it there (CI installs it and requires it)
+    if importlib.util.find_spec("mpi4py") is None:
+        unavailable(
+            "mpi4py is the optional 'mpi' extra and is not installed here: bash "
+            ".ci/setup_mpi_ipopt.sh && pip install -e '.[mpi]' (README, Sizing)",
+            "MDAO_TRIM_REQUIRE_MPI",
+        )
     script = (
         "import json, os, sys\n"
         "from mdao_trim.cli import main\n"
