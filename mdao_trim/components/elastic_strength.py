@@ -2,7 +2,6 @@
 
 import numpy as np
 import openmdao.api as om
-import scipy.sparse as sp
 
 from mdao_trim.components.trim_inputs import (
     add_fixed_inputs,
@@ -47,7 +46,7 @@ class ElasticStrength(om.ExplicitComponent):
         # the strengths of the column held at 1 (the W2GJ intercept's; applied loads have none)
         self._g_0 = self._g_x[:, -1] if constant else np.zeros(model.n_boxes)
         self._g_s = aeroelastic.G_s[: model.n_boxes]
-        self._b_l = sp.csr_matrix(aeroelastic.B)[:, aeroelastic.l]
+        self._b_l = aeroelastic.B_l
         self.add_input("u_l", np.zeros(aeroelastic.l.size), desc="l-set deformation (length, rad)")
         if free:
             self.add_input(

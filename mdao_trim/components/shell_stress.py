@@ -18,6 +18,17 @@ from mdao_trim.physics.line_stress_operator import LineStresses
 from mdao_trim.physics.shell_stress_operator import ShellStresses
 
 
+def property_rows(row_pids, variable_pids, variables, per_row):
+    """(rows, columns) of d stresses / d x: a variable moves the rows of its property only.
+
+    ``per_row`` entries per stress row (3 plane components, or 1), ``variables`` the columns
+    that move any (the others stay zero)."""
+    mask = np.zeros((per_row * len(row_pids), len(variable_pids)), dtype=bool)
+    for i in variables:
+        mask[:, i] = np.repeat(row_pids == variable_pids[i], per_row)
+    return np.nonzero(mask)
+
+
 class ShellStress(om.ExplicitComponent):
     """Centre plane stresses of the shells of ``stresses``: ``sigma = P(x) S u_a``.
 
@@ -64,10 +75,7 @@ class ShellStress(om.ExplicitComponent):
                 raise ValueError(f"{self.msginfo}: sizing_values ({op.n_x},) are required")
             self.add_input("property_sizing", x0, desc="property fields (deck units)")
             # a variable moves the rows of its property only
-            mask = np.zeros((3 * n_rows, op.n_x), dtype=bool)
-            for i, pid in enumerate(op.variable_pids):
-                mask[:, i] = np.repeat(op.row_pids == pid, 3)
-            self._x_pattern = np.nonzero(mask)
+            self._x_pattern = property_rows(op.row_pids, op.variable_pids, range(op.n_x), 3)
             self.declare_partials("stresses", "property_sizing", rows=self._x_pattern[0],
                                   cols=self._x_pattern[1])  # fmt: skip
 
@@ -146,11 +154,7 @@ class LineStress(om.ExplicitComponent):
         on_l = column[cols] >= 0
         self._u_pattern = rows[on_l], cols[on_l]
         self.declare_partials("stresses", "u_l", rows=3 * rows[on_l], cols=column[cols[on_l]])
-        # a variable moves the rows of its property only
-        mask = np.zeros((n, op.n_x), dtype=bool)
-        for i in op.moving:
-            mask[:, i] = op.row_pids == op.variable_pids[i]
-        self._x_pattern = np.nonzero(mask)
+        self._x_pattern = property_rows(op.row_pids, op.variable_pids, op.moving, 1)
         self.declare_partials("stresses", "property_sizing", rows=3 * self._x_pattern[0],
                               cols=self._x_pattern[1])  # fmt: skip
 

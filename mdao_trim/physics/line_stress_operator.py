@@ -26,12 +26,10 @@ from dataclasses import replace
 import numpy as np
 import scipy.sparse as sp
 
-from mdao_trim.physics.property_fields import with_values
+from mdao_trim.physics.property_fields import complex_step, with_values
 from mdao_trim.physics.stress_recovery import table_parts
 
 LINE_CARDS = ("CROD", "CONROD", "CBAR", "CBEAM")
-STEP = 1e-20
-"""Complex step relative to the field's value: its O(h^2) error is far below roundoff."""
 _BAR_POINTS = ("s1", "s2", "s3", "s4")
 
 
@@ -187,7 +185,7 @@ class LineStresses:
             stepped = {pid: index[k] for pid, index in by_pid.items() if k < len(index)}
             shifted, steps = x.astype(complex), {}
             for pid, i in stepped.items():
-                steps[pid] = STEP * (abs(x[i]) or 1.0)
+                steps[pid] = complex_step(x[i])
                 shifted[i] += 1j * steps[pid]
             _, values = _rows(list(table_parts(self._structure_at(shifted), u_g, self._cards)))
             for pid, i in stepped.items():

@@ -51,6 +51,14 @@ SUPPORTED = (
     "A, I1, I2, J, and PBARL or PBEAML DIM1..DIMn (n of the TYPE)"
 )
 _SECTIONS = ("PBARL", "PBEAML")
+STEP = 1e-20
+"""Complex step of a sizing variable, relative to its value: its O(h^2) error is far below
+roundoff (`complex_step`)."""
+
+
+def complex_step(value) -> float:
+    """The imaginary step h of a variable at ``value`` (`STEP` |value|, or `STEP` at 0)."""
+    return STEP * (abs(value) or 1.0)
 
 
 class Variable(NamedTuple):

@@ -34,12 +34,9 @@ import numpy as np
 import scipy.sparse as sp
 
 from mdao_trim.physics.property_chunks import plain_bars, sized_chunks
-from mdao_trim.physics.property_fields import nominal, parse_variables, with_values
+from mdao_trim.physics.property_fields import complex_step, nominal, parse_variables, with_values
 from mdao_trim.physics.sparse_assembly import assemble_blocks
 from mdao_trim.physics.structure_matrices import _FAMILIES, grid_dofs
-
-STEP = 1e-20
-"""Complex step, relative to |x_j|: its O(h^2) error is far below roundoff."""
 
 
 class PropertySizing:
@@ -276,7 +273,7 @@ class PropertySizing:
             for i, cols in enumerate(self._columns):
                 if colour < cols.size:
                     column[i] = j = cols[colour]
-                    h[i] = STEP * (abs(x[j]) or 1.0)
+                    h[i] = complex_step(x[j])
                     xc[j] += 1j * h[i]
             live = [c for c in self._chunks if (column[c.group] >= 0).any()]
             for c, edofs, k, m in self._evaluate(xc, live):

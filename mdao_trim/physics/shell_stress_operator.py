@@ -17,7 +17,7 @@ from typing import NamedTuple
 import numpy as np
 import scipy.sparse as sp
 
-from mdao_trim.physics.property_fields import with_values
+from mdao_trim.physics.property_fields import complex_step, with_values
 from mdao_trim.physics.stress_tables_shell import (
     centre_strains,
     element_axes,
@@ -27,8 +27,6 @@ from mdao_trim.physics.stress_tables_shell import (
 )
 from mdao_trim.physics.structure_matrices import grid_dofs, warp_links
 
-STEP = 1e-20
-"""Complex step relative to the field's value: its O(h^2) error is far below roundoff."""
 _SHELLS = ("CQUAD4", "CTRIA3")
 
 
@@ -174,7 +172,7 @@ class ShellStresses:
             n = len(group.eids)
             e = strains[element : element + n]
             for i, _ in group.variables:
-                h = STEP * max(abs(x[i]), 1.0)
+                h = complex_step(x[i])
                 shifted = np.asarray(x, dtype=complex)
                 shifted[i] += 1j * h
                 d_p = self._per_strain(group, shifted).imag / h  # (n, c, 3, 6)

@@ -199,9 +199,14 @@ class StaticAeroelastic:
         return SplineFlexibility(k_ll, k_lr, self.fe.M_aa, self.B, self.l, self.r, basis)
 
     @cached_property
+    def B_l(self):
+        """Spline DOF per l-set displacement (sparse csr, n_s x n_l): B's l columns."""
+        return sp.csr_matrix(self.B)[:, self.l].tocsr()
+
+    @cached_property
     def spline_basis(self):
         """`spline_flexibility.spline_basis` of B_l: the same for every stiffness."""
-        return spline_basis(sp.csr_matrix(self.B)[:, self.l].tocsr())
+        return spline_basis(self.B_l)
 
     @property
     def D_a(self):

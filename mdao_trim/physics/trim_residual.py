@@ -159,7 +159,7 @@ def trim_blocks(aeroelastic, columns, n_free):
         h_0 = np.zeros_like(h_x)
         if n_free and "URDD3" in ae.kinds:
             h_0[0, ae.kinds.index("URDD3")] = -ae.mass / ae.aunits
-    b_l = sp.csr_matrix(ae.B)[:, l]
+    b_l = ae.B_l
     inertia = sp.csr_matrix(columns.inertia[l])
     return TrimBlocks(b_l, ae.Q_ss, columns.spline_loads, inertia, h_s, h_x, h_0)
 

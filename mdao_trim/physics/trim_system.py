@@ -137,13 +137,14 @@ class SplineLoads:
 
     def __init__(self, b_l, basis):
         self.b_l, self._rows, self._factor = b_l, basis[0], None
+        self._b_b = b_l[self._rows]
 
     def coefficients(self, v):
         """h with ``B_l^T h = v`` to `SPAN_RTOL`, or None (v not a spline load, or not 1-D)."""
         v = np.asarray(v)
         if v.ndim != 1 or np.iscomplexobj(v) or not self._rows.size:
             return None
-        b_b = self.b_l[self._rows]
+        b_b = self._b_b
         if self._factor is None:
             try:
                 self._factor = cho_factor((b_b @ b_b.T).toarray())
