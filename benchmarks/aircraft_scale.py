@@ -13,7 +13,8 @@ process of this script (hidden ``--case``) with one BLAS thread. The child write
 before the timings start, and is timed through `Sol144Case`'s public API, as
 ``sol144_wingbox.run_sol144`` does:
 
-- read_s: ``read_deck`` + ``Sol144Case.from_parsed``; assemble_s: ``case.fe``; factor_s:
+- read_s: ``read_deck`` + ``Sol144Case.from_parsed`` (pyNastran imported before, as every
+  other library: ``import_s``, not counted); assemble_s: ``case.fe``; factor_s:
   ``case.fe.k_ll`` (SuperLU + rcond); aero_s: the splines, the AIC + LU, the aeroelastic
   operators and the spline flexibilities F_R, F_U (``flexibility_s``: those alone);
   derivatives_s: the stability and hinge-moment derivatives; trim_s: ``case.trimmed``;
@@ -57,6 +58,7 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ[_var] = "1"  # one BLAS thread, set before numpy is imported (children inherit)
 
 import argparse  # noqa: E402
+import importlib  # noqa: E402
 import json  # noqa: E402
 import subprocess  # noqa: E402
 import sys  # noqa: E402
@@ -205,20 +207,32 @@ def measure(name, path) -> dict:
     return row
 
 
+def import_reader() -> float:
+    """Seconds to import the deck reader's libraries (pyNastran's BDF, which `read_deck`
+    imports on first use so that the CLI starts fast): library start-up, not deck reading, as
+    the imports of OpenMDAO and SciPy above it (``cli_startup.py`` measures start-up)."""
+    start = time.perf_counter()
+    importlib.import_module("pyNastran.bdf.bdf")
+    importlib.import_module("cpylog")
+    return time.perf_counter() - start
+
+
 def child(name, max_dof, tmp, defaults=False) -> dict:
-    """The child process: write a generated deck (before the baseline RSS, not timed), then
-    `measure` the case into ``tmp/NAME.json``. ``defaults``: OpenMDAO's MPI imports kept."""
+    """The child process: write a generated deck and import the reader (before the baseline
+    RSS, not timed), then `measure` the case into ``tmp/NAME.json``. ``defaults``: OpenMDAO's
+    MPI imports kept."""
     if not defaults:
         serial_openmdao()
+    imports = {"import_s": import_reader()}
     generated = {n: (dof, mesh) for n, dof, mesh in wingboxes(max_dof)}
     if name in generated:
         dof, mesh = generated[name]
         path = Path(tmp) / f"{name}.bdf"
         write_wingbox(path, dof, support="free", aero_mesh=mesh)
-        row = measure(name, path) | {"dof_requested": dof}
+        row = measure(name, path) | {"dof_requested": dof} | imports
         path.unlink()
     else:
-        row = measure(name, DECKS[name][0])
+        row = measure(name, DECKS[name][0]) | imports
     (Path(tmp) / f"{name}.json").write_text(json.dumps(row))
     return row
 

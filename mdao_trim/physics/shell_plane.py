@@ -61,33 +61,54 @@ def quad4_plane(xy, abd) -> np.ndarray:
     passes the patch tests; their 8 amplitudes are condensed out. The membrane and
     curvature fields share the modes' coupling through B.
     """
-    k, _ = qm6_matrix(xy, abd)
+    k, _ = qm6_matrix(xy, abd, points=False)
     kci, kii = k[:, :16, 16:], _modes_block(k)
     return k[:, :16, :16] - kci @ np.linalg.solve(kii, np.swapaxes(kci, 1, 2))
 
 
-def qm6_matrix(xy, abd):
+FIELD_DOF = (np.r_[0:8, 16:20], np.r_[8:16, 20:24])
+"""Columns of the membrane and the curvature field in a `qm6_matrix`: 8 nodal DOF, 4 modes."""
+
+
+def qm6_matrix(xy, abd, points: bool = True):
     """``(K (n, 24, 24), points)`` of the QM6 quad before condensation: 16 nodal DOF (as
     `quad4_plane`) then the 8 mode amplitudes; ``points`` the (rows (n, 6, 24), det J (n,))
-    at each point of `QUAD_GAUSS`, the strains (e, k) = rows @ DOF."""
+    at each point of `QUAD_GAUSS`, the strains (e, k) = rows @ DOF (an empty list if
+    ``points`` is False).
+
+    Both fields have the same strain rows R (n, 3, 12) on their own 12 columns
+    (`FIELD_DOF`), so K is summed per pair of fields, R^T X R with X = A, B, D of ``abd``
+    (B skipped where it is zero): a quarter of the products of the full 6 x 24 rows.
+    """
     n = xy.shape[0]
+    coupled = np.any(abd[:, :3, 3:]) or np.any(abd[:, 3:, :3])
+    pairs = [(0, 0), (1, 1)] + ([(0, 1), (1, 0)] if coupled else [])
+    sums = {pair: 0.0 for pair in pairs}
+    out = []
+    for r, det in _field_rows(xy):
+        rt = np.swapaxes(r, 1, 2) * det[:, None, None]
+        for a, b in pairs:
+            sums[a, b] = sums[a, b] + rt @ (abd[:, 3 * a : 3 * a + 3, 3 * b : 3 * b + 3] @ r)
+        if points:
+            rows = np.zeros((n, 6, 24))
+            rows[:, :3, FIELD_DOF[0]], rows[:, 3:, FIELD_DOF[1]] = r, r
+            out.append((rows, det))
+    k = np.zeros((n, 24, 24), dtype=np.result_type(abd, float))
+    for (a, b), block in sums.items():
+        k[:, FIELD_DOF[a][:, None], FIELD_DOF[b]] = block
+    return k, out
+
+
+def _field_rows(xy):
+    """(R (n, 3, 12), det J (n,)) at each point of `QUAD_GAUSS`: a plane field's strain rows
+    on its 8 nodal DOF, then on the amplitudes (a1, b1, a2, b2) of its two modes."""
     _, det0 = quad_gradients(xy, 0.0, 0.0)
     _, dn0 = quad_shape(0.0, 0.0)
     jinv0 = np.linalg.inv(np.einsum("ak,nkb->nab", dn0, xy))
-    k = np.zeros((n, 24, 24), dtype=abd.dtype)
-    points = []
     for xi, eta in QUAD_GAUSS:
         g, det = quad_gradients(xy, xi, eta)
         bubble = jinv0 @ np.diag([-2 * xi, -2 * eta]) * (det0 / det)[:, None, None]
-        rows = np.zeros((n, 6, 24))
-        for field in (0, 1):  # 0: membrane (u, v), 1: curvature (beta_x, beta_y)
-            r = slice(3 * field, 3 * field + 3)
-            rows[:, r, 8 * field : 8 * field + 8] = _plane_rows(g)
-            # amplitudes (a1, b1, a2, b2) of the two modes of this field
-            rows[:, r, 16 + 4 * field : 20 + 4 * field] = _plane_rows(bubble)
-        k += (np.swapaxes(rows, 1, 2) @ (abd @ rows)) * det[:, None, None]
-        points.append((rows, det))
-    return k, points
+        yield np.concatenate([_plane_rows(g), _plane_rows(bubble)], axis=2), det
 
 
 def _modes_block(k):

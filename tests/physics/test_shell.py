@@ -16,6 +16,7 @@ from mdao_trim.physics.shell import (
     tria3_strains,
     von_mises,
 )
+from mdao_trim.physics.shell_plane import FIELD_DOF, qm6_matrix
 from mdao_trim.physics.shell_shear import tria3_shear
 
 E, NU, T = 7.0e10, 0.3, 2.0e-3  # Pa, -, m
@@ -281,3 +282,22 @@ def test_von_mises():
     assert von_mises(np.array([[-5.0, 0.0, 0.0], [0.0, 0.0, 2.0]])) == pytest.approx(
         [5.0, 2 * 3**0.5]
     )
+
+
+@pytest.mark.parametrize("complex_section", [False, True])
+def test_qm6_field_blocks_are_the_full_strain_rows_product(complex_section):
+    """`qm6_matrix` sums R^T X R per pair of fields; it equals sum_p rows^T abd rows det J of
+    its own 6 x 24 strain rows, with a membrane-bending coupling B (a ZOFFS, an unsymmetric
+    laminate) and for a complex section (the complex steps of the sizing's derivatives)."""
+    rng = np.random.default_rng(3)
+    xy = PATCH[QUADS] + 0.01 * rng.standard_normal((len(QUADS), 4, 2))
+    half = rng.standard_normal((2, len(QUADS), 6, 6))
+    abd = half[0] @ np.swapaxes(half[0], 1, 2)
+    if complex_section:
+        abd = abd + 1j * (half[1] @ np.swapaxes(half[1], 1, 2))
+    k, points = qm6_matrix(xy, abd)
+    full = sum((np.swapaxes(r, 1, 2) @ (abd @ r)) * det[:, None, None] for r, det in points)
+    for part in (np.real, np.imag) if complex_section else (np.real,):
+        scale = np.abs(part(full)).max()
+        assert np.abs(part(k) - part(full)).max() <= 1e-14 * scale
+        assert np.abs(part(k)[:, FIELD_DOF[0][:, None], FIELD_DOF[1]]).max() > 1e-3 * scale
