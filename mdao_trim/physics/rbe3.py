@@ -22,7 +22,8 @@ from __future__ import annotations
 import numpy as np
 
 from mdao_trim.physics.beam import rigid_offset
-from mdao_trim.physics.constraints import Constraint, GridTable, components
+from mdao_trim.physics.constraints import Constraint
+from mdao_trim.physics.grid_table import GridTable, components
 
 #: eigenvalues of the scaled normal matrix below this times the largest are null directions
 _NULL = 1e-10

@@ -18,7 +18,8 @@ import numpy as np
 import scipy.sparse as sp
 
 from mdao_trim.physics.autospc import Singularities, SparseFactorization, grid_point_singularities
-from mdao_trim.physics.constraints import GridTable, MpcSet, combine, components
+from mdao_trim.physics.constraints import MpcSet, combine
+from mdao_trim.physics.grid_table import GridTable, components
 
 #: columns of K_oa solved at once for T_oa (bounds the dense block to n_o x this)
 _BLOCK = 64

@@ -19,7 +19,8 @@ import scipy.sparse as sp
 from mdao_trim.model.cards import StaticLoad, StaticSubcase
 from mdao_trim.model.structure import Structure
 from mdao_trim.physics.autospc import SparseFactorization, factor_stiffness
-from mdao_trim.physics.constraints import GridTable, components, mpc, rbar, rbe2
+from mdao_trim.physics.constraints import mpc, rbar, rbe2
+from mdao_trim.physics.grid_table import GridTable, components
 from mdao_trim.physics.gset_matrices import gset_matrices, rigid_body_matrix
 from mdao_trim.physics.rbe3 import rbe3
 from mdao_trim.physics.sets import SetReduction, reduce_sets, spc_set

@@ -2,7 +2,8 @@
 
 from pyNastran.bdf.bdf import read_bdf
 
-from mdao_trim.physics.constraints import GridTable, mpc, rbar
+from mdao_trim.physics.constraints import mpc, rbar
+from mdao_trim.physics.grid_table import GridTable
 from tests.optional import shared_model
 
 HA144F = "ha144f/ha144f.dat"  # under ../shared/models

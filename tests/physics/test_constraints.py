@@ -10,12 +10,12 @@ import pytest
 from mdao_trim.model.structure import Grid, Rbe2, Structure
 from mdao_trim.physics.beam import rigid_offset
 from mdao_trim.physics.constraints import (
-    GridTable,
     combine,
     mpc,
     rbar,
     rbe2,
 )
+from mdao_trim.physics.grid_table import GridTable
 from mdao_trim.physics.rbe3 import rbe3
 from mdao_trim.physics.rigid_links import rbe2_transform
 from mdao_trim.physics.sets import (

@@ -14,10 +14,10 @@ from mdao_trim.physics.autospc import SparseFactorization, factor_stiffness
 from mdao_trim.physics.beam import bar_lumped_mass, bar_unit_stiffness, point_mass, rigid_offset
 from mdao_trim.physics.conditioning import Factorization, IllConditionedError, stiffness_scaling
 from mdao_trim.physics.constraints import (
-    GridTable,
     mpc,
     rbe2,
 )
+from mdao_trim.physics.grid_table import GridTable
 from mdao_trim.physics.rbe3 import rbe3
 from mdao_trim.physics.sets import (
     reduce_sets,
