@@ -30,8 +30,8 @@ def median_row(runs) -> dict:
 
 def table(rows) -> str:
     """The rows as a text table: seconds by stage, ratio to the floor, memory against bound."""
-    head = ["case", "dof", "boxes", *(c.removesuffix("_s") for c in COLUMNS), "tot/fl", "peak",
-            "bound", "evals"]  # fmt: skip
+    head = ["case", "dof", "boxes", *(c.removesuffix("_s") for c in COLUMNS), "tot/fl", "solves",
+            "K/fl", "peak", "bound", "evals"]  # fmt: skip
     width = max(len(r["case"]) for r in rows) if rows else 4
     lines = [f"{head[0]:>{width}} " + " ".join(f"{h:>9}" for h in head[1:])]
     for r in rows:
@@ -40,11 +40,27 @@ def table(rows) -> str:
             continue
         cells = [r["case"], f"{r['dof']:,}", f"{r['boxes']:,}"]
         cells += ["-" if r[c] is None else f"{r[c]:.3g}" for c in COLUMNS]
-        cells += [f"{r['ratio']:.2f}", f"{r['peak_mb']:.0f}", f"{r['bound_mb']:.0f}",
+        cells += [f"{r['ratio']:.2f}", *_solves(r), f"{r['peak_mb']:.0f}", f"{r['bound_mb']:.0f}",
                   f"{r['totals_evals']:.2f}" if "totals_evals" in r else "-"]  # fmt: skip
         lines.append(f"{cells[0]:>{width}} " + " ".join(f"{c:>9}" for c in cells[1:]))
     notes = [f"  {r['case']}: {r['note']}" for r in rows if "total_s" in r and "note" in r]
     return "\n".join(lines + notes)
+
+
+def _solves(r) -> list[str]:
+    """Seconds in K_ll solves during the stages, and (factor + those) / floor; "-" for a
+    dense stick (no sparse factor)."""
+    if r.get("solve_s") is None:
+        return ["-", "-"]
+    return [f"{r['solve_s']:.3g}", f"{(r['factor_s'] + r['solve_s']) / r['floor_s']:.2f}"]
+
+
+def solve_share(r) -> str:
+    """What the K_ll factor and its solves alone take of total / floor, in words."""
+    k = (r["factor_s"] + r["solve_s"]) / r["floor_s"]
+    return (f"  {r['case']}: the K_ll factor and its {r['solve_calls']} solves "
+            f"({r['solve_columns']} right-hand sides, {r['solve_s']:.3g} s) are {k:.2f} x floor "
+            f"of the {r['ratio']:.2f}, the rest {r['ratio'] - k:.2f}")  # fmt: skip
 
 
 def targets(rows, boxes) -> list[str]:
@@ -61,6 +77,8 @@ def targets(rows, boxes) -> list[str]:
         out.append(f"  {r['case']}: total / floor {r['ratio']:.2f}{spread} (<= 3), peak "
                    f"{r['peak_mb']:.0f} MB (<= {r['bound_mb']:.0f}): "
                    f"{'met' if ok else 'NOT met'}")  # fmt: skip
+        if r.get("solve_s") is not None:
+            out.append(solve_share(r))
         if r["dof_requested"] == 100_000 and r["boxes"] == boxes:
             out.append(f"  {r['case']}: end to end {r['total_s']:.1f} s (< 120): "
                        f"{'met' if r['total_s'] < 120 else 'NOT met'}")  # fmt: skip

@@ -24,7 +24,11 @@ before the timings start, and is timed through `Sol144Case`'s public API, as
   property fields of `PropertySizing` (PSHELL T, PCOMP T, PROD A, then PBAR A, I1, I2, J of
   the plain CBARs; in that order, by id), or a stick's bar sizing (EA, EI1, EI2, GJ). A
   refusal (e.g. OMIT) leaves totals_s None, with the reason in ``note``;
-- total_s (read included), and peak_mb: the child's peak RSS (VmHWM) at the end of the stages.
+- total_s (read included), and peak_mb: the child's peak RSS (VmHWM) at the end of the stages;
+- solve_s, solve_calls, solve_columns: the seconds, calls and right-hand sides of the K_ll
+  factor's solves within those stages (`SparseFactorization.solves`; None for a dense stick),
+  printed as (factor + solves) / floor: the part of total / floor that the factor and the
+  solves the derivatives, the trim and the adjoint totals need set, before anything else.
 
 Measured after those, in the same process, and not counted: floor_s
 (``sol144_wingbox.floor``: one `SparseFactorization` of the same K_ll plus one ``lu_factor``
@@ -195,6 +199,11 @@ def measure(name, path) -> dict:
     row["peak_mb"], row["rss_before_read_mb"] = 1e3 * peak_rss_gb(), base_mb
     row["peak_after_mb"] = {n: 1e3 * gb for n, _, gb in stages.rows}  # where it grows
     row["mpi4py_imported"] = "mpi4py" in sys.modules
+    solves = getattr(fe.k_ll, "solves", None)  # a sparse factor's (not a dense stick's)
+    row["solve_s"] = None if solves is None else solves.seconds
+    row["solve_calls"], row["solve_columns"] = (
+        (0, 0) if solves is None else (solves.calls, solves.columns)
+    )
     problem = point.pop("problem", None)
     row |= {k: v for k, v in point.items() if k != "sized"}
     row["floor_s"] = floor(case)["total_s"]

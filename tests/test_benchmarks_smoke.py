@@ -79,6 +79,10 @@ def test_aircraft_scale_at_the_smallest_size(tmp_path, capsys, monkeypatch, defa
     assert row["n_flaps"] == 20 and row["n_sizing"] == 100
     timed = ("read_s", "factor_s", "aero_s", "totals_s", "floor_s", "eval_s")
     assert all(row[k] > 0 for k in timed) and row["peak_mb"] > row["rss_before_read_mb"]
+    # the K_ll factor's solves: derivatives, trim, 23 adjoints, flexibility blocks
+    assert row["solve_calls"] > 23 and row["solve_columns"] > row["solve_calls"]
+    assert 0.0 < row["solve_s"] < row["total_s"] and row["import_s"] > 0.0
+    assert "the K_ll factor and its" not in printed  # only at >= 30,000 requested DOF
 
 
 def test_scaling_fits_an_aircraft_power_law(tmp_path):

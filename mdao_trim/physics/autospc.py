@@ -18,6 +18,7 @@ and components of the near-null vector.
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from functools import partial
 
@@ -183,6 +184,9 @@ class SparseFactorization:
         Reciprocal 1-norm condition number estimate of the (scaled) matrix: 1 / (||A||_1
         times the Hager-Higham estimate of ||A^-1||_1); 0 for an exactly singular one.
     lu : scipy.sparse.linalg.SuperLU or None
+    solves : SolveCount
+        The `solve` calls so far, their right-hand sides and seconds (the rcond estimate's
+        own solves not counted): where a run's time goes after the factorization.
     """
 
     def __init__(
@@ -195,6 +199,7 @@ class SparseFactorization:
             self.rows, self.cols = stiffness_scaling(a, diagonal=a.diagonal())
             a = sp.csc_matrix(sp.diags(self.rows) @ a @ sp.diags(self.cols))
         self.lu = _splu(a)
+        self.solves = SolveCount()
         norm = abs(a).sum(axis=0).max() if n else 0.0
         self.rcond = 0.0 if self.lu is None else _rcond(self.lu, n, norm)
         if not self.rcond >= threshold(n):
@@ -204,6 +209,7 @@ class SparseFactorization:
 
     def solve(self, rhs, trans=False):
         """``A^-1 rhs`` (``trans``: ``A^-T rhs``) of the unscaled matrix A; rhs (n,) or (n, k)."""
+        start = time.perf_counter()
         first, last = (self.cols, self.rows) if trans else (self.rows, self.cols)
         b = np.asarray(rhs, dtype=float)
         shape = (-1,) + (1,) * (b.ndim - 1)
@@ -212,7 +218,21 @@ class SparseFactorization:
         x = self.lu.solve(b, trans="T" if trans else "N")
         del b  # the solve returns its own copy
         x *= last.reshape(shape)
+        self.solves.add(1 if x.ndim == 1 else x.shape[1], time.perf_counter() - start)
         return x
+
+
+@dataclass
+class SolveCount:
+    """Solves of one factorization: calls, right-hand sides, seconds."""
+
+    calls: int = 0
+    columns: int = 0
+    seconds: float = 0.0
+
+    def add(self, columns: int, seconds: float):
+        self.calls, self.columns = self.calls + 1, self.columns + columns
+        self.seconds += seconds
 
 
 def factor_stiffness(k, dofs, grid_ids, what="K_ll", elements=None, hint="") -> SparseFactorization:

@@ -226,9 +226,13 @@ def test_the_sparse_rcond_estimate_agrees_with_lapack():
     sparse = SparseFactorization(k_aa, "K_aa")
     dense = Factorization(k_aa.toarray(), "K_aa", scale=stiffness_scaling(k_aa.toarray()))
     assert sparse.rcond == pytest.approx(dense.rcond, rel=0.5)
+    assert sparse.solves.calls == 0  # the estimate's own solves are not counted
     b = np.arange(k_aa.shape[0], dtype=float)
     np.testing.assert_allclose(sparse.solve(b), dense.solve(b), rtol=1e-10)
     np.testing.assert_allclose(sparse.solve(b, trans=True), dense.solve(b, trans=1), rtol=1e-10)
+    both = np.column_stack([b, -b])
+    np.testing.assert_allclose(sparse.solve(both)[:, 1], -dense.solve(b), rtol=1e-10)
+    assert (sparse.solves.calls, sparse.solves.columns) == (3, 4) and sparse.solves.seconds > 0
 
 
 def ha144f():
