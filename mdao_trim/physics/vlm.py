@@ -16,8 +16,8 @@ import numpy as np
 import scipy.sparse as sp
 
 from mdao_trim.model.limits import check_mach
+from mdao_trim.physics.horseshoe import corner_normalwash, horseshoe_normalwash, shared_corners
 
-_EPS = 1e-10
 _MIRROR = np.array([1.0, -1.0, 1.0])  # the XZ-plane image
 
 
@@ -25,33 +25,6 @@ def prandtl_glauert_beta(mach):
     """Compressibility factor sqrt(1 - M^2); the kernel is subsonic only (`check_mach`)."""
     check_mach(mach)
     return np.sqrt(1.0 - mach**2)
-
-
-def _horseshoe_normalwash(points, normal, a, b):
-    """Downwash -(v . n) at ``points`` (m, 3) with normals (m, 3) of unit horseshoes a -> b.
-
-    Bound leg from a to b, trailing legs parallel to +x (closed form of Drela's AVL notes),
-    projected on the normal as it is built so that no (m, n, 3) array is formed. A point on a
-    vortex line gets nothing from that line, as NASTRAN does. Returns (m, n).
-    """
-    ax, ay, az = (points[:, k : k + 1] - a[:, k] for k in range(3))
-    bx, by, bz = (points[:, k : k + 1] - b[:, k] for k in range(3))
-    nx, ny, nz = (normal[:, k : k + 1] for k in range(3))
-    la = np.sqrt(ax * ax + ay * ay + az * az)
-    lb = np.sqrt(bx * bx + by * by + bz * bz)
-    tiny = _EPS * (la * la + lb * lb)
-    den = la * lb + ax * bx + ay * by + az * bz
-    den[np.abs(den) <= tiny] = np.inf
-    cross_n = (ay * bz - az * by) * nx + (az * bx - ax * bz) * ny + (ax * by - ay * bx) * nz
-    total = cross_n * (1.0 / la + 1.0 / lb) / den
-    # trailing legs: ((a x x-hat) . n) / (|a| (|a| - a_x)), minus the same at b
-    den = la * (la - ax)
-    den[den <= tiny] = np.inf
-    total += (az * ny - ay * nz) / den
-    den = lb * (lb - bx)
-    den[den <= tiny] = np.inf
-    total -= (bz * ny - by * nz) / den
-    return total * (-0.25 / np.pi)
 
 
 def _strip_translation(strips, a, b, points, normal):
@@ -82,17 +55,22 @@ def _chunked_block(a, b, points, normal, image, chunk, direct=True):
     """AIC block of one group (its stretched geometry), ``chunk`` collocation points at a time.
 
     ``image``: +1 symmetric, -1 antisymmetric XZ-plane images, 0 none. With ``direct`` False
-    only the mirror images' part.
+    only the mirror images' part. Horseshoes that share corners (`horseshoe.shared_corners`) share
+    their per-corner terms.
     """
-    block = np.zeros((points.shape[0], a.shape[0]))
+    n = a.shape[0]
+    shared = shared_corners(a, b)
+    corners, shift = shared if shared is not None else (np.concatenate([a, b]), n)
+    # the image of a -> b is b' -> a', so that its lift mirrors the original's
+    mirrored = corners * _MIRROR
+    block = np.zeros((points.shape[0], n))
     for start in range(0, points.shape[0], chunk):
         rows = slice(start, start + chunk)
         if direct:
-            block[rows] = _horseshoe_normalwash(points[rows], normal[rows], a, b)
+            block[rows] = corner_normalwash(points[rows], normal[rows], corners, n, 0, shift)
         if image:
-            # the image of a -> b is b' -> a', so that its lift mirrors the original's
-            block[rows] += image * _horseshoe_normalwash(
-                points[rows], normal[rows], b * _MIRROR, a * _MIRROR
+            block[rows] += image * corner_normalwash(
+                points[rows], normal[rows], mirrored, n, shift, 0
             )
     return block
 
@@ -110,7 +88,7 @@ def _regular_block(a, b, points, normal, image, chunk, regular, out):
     def kernel(offsets, a_h, b_h):
         """(n_chord, offsets, n_chord): strip-0 horseshoes at the strip-0 points + m t."""
         p = (p0[None] + offsets[:, None, None] * t).reshape(-1, 3)
-        block = _horseshoe_normalwash(p, np.tile(n0, (offsets.size, 1)), a_h, b_h)
+        block = horseshoe_normalwash(p, np.tile(n0, (offsets.size, 1)), a_h, b_h)
         return block.reshape(offsets.size, n_chord, n_chord).transpose(1, 0, 2)
 
     # column j holds s - s' = n_strips - 1 - j, so strip s reads a contiguous run of j
