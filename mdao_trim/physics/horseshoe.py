@@ -20,8 +20,7 @@ def horseshoe_normalwash(points, normal, a, b):
     projected on the normal as it is built so that no (m, n, 3) array is formed. A point on a
     vortex line gets nothing from that line, as NASTRAN does. Returns (m, n).
     """
-    n = a.shape[0]
-    return corner_normalwash(points, normal, np.concatenate([a, b]), n, 0, n)
+    return _pairs(_corner_terms(points, normal, a), _corner_terms(points, normal, b), normal)
 
 
 def corner_normalwash(points, normal, corners, n, start_a, start_b):
@@ -29,31 +28,39 @@ def corner_normalwash(points, normal, corners, n, start_a, start_b):
     + k]``: what depends on one corner (distance, trailing leg) is computed once per corner, so
     horseshoes that share corners (the spanwise neighbours of a strip, `shared_corners`) share
     it too. The same arithmetic per pair as for separate corners."""
-    rx, ry, rz = (points[:, k : k + 1] - corners[:, k] for k in range(3))
-    nx, ny, nz = (normal[:, k : k + 1] for k in range(3))
-    length = np.sqrt(rx * rx + ry * ry + rz * rz)
-    square, inverse = length * length, 1.0 / length
-    # trailing leg from each corner: ((r x x-hat) . n) / (|r| (|r| - r_x))
-    trail_den = length * (length - rx)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        trail = (rz * ny - ry * nz) / trail_den
+    terms = _corner_terms(points, normal, corners)
     a, b = slice(start_a, start_a + n), slice(start_b, start_b + n)
-    ax, ay, az, bx, by, bz = rx[:, a], ry[:, a], rz[:, a], rx[:, b], ry[:, b], rz[:, b]
-    tiny = _EPS * (square[:, a] + square[:, b])
-    den = length[:, a] * length[:, b] + ax * bx + ay * by + az * bz
+    return _pairs([t[:, a] for t in terms], [t[:, b] for t in terms], normal)
+
+
+def _corner_terms(points, normal, corners):
+    """(r_x, r_y, r_z, |r|, |r|^2, 1 / |r|, trailing denominator, trailing leg) (m, k) each,
+    r = point - corner: the trailing leg from a corner is ((r x x-hat) . n) / (|r| (|r| -
+    r_x))."""
+    rx, ry, rz = (points[:, k : k + 1] - corners[:, k] for k in range(3))
+    length = np.sqrt(rx * rx + ry * ry + rz * rz)
+    trail_den = length * (length - rx)
+    with np.errstate(divide="ignore", invalid="ignore"):  # on the line: `_pairs` drops it
+        trail = (rz * normal[:, 1:2] - ry * normal[:, 2:3]) / trail_den
+    return rx, ry, rz, length, length * length, 1.0 / length, trail_den, trail
+
+
+def _pairs(corner_a, corner_b, normal):
+    """The normalwash of horseshoes from the `_corner_terms` of their corners a and b."""
+    ax, ay, az, la, sa, ia, da, ta = corner_a
+    bx, by, bz, lb, sb, ib, db, tb = corner_b
+    nx, ny, nz = (normal[:, k : k + 1] for k in range(3))
+    tiny = _EPS * (sa + sb)
+    den = la * lb + ax * bx + ay * by + az * bz
     den[np.abs(den) <= tiny] = np.inf
     cross_n = (ay * bz - az * by) * nx + (az * bx - ax * bz) * ny + (ax * by - ay * bx) * nz
-    bound = cross_n * (inverse[:, a] + inverse[:, b]) / den
-    total = bound + trail[:, a]
-    total -= trail[:, b]
-    on_a, on_b = trail_den[:, a] <= tiny, trail_den[:, b] <= tiny
+    bound = cross_n * (ia + ib) / den
+    total = bound + ta
+    total -= tb
+    on_a, on_b = da <= tiny, db <= tiny
     hit = on_a | on_b  # a point on a trailing line: rare, so mended afterwards
     if hit.any():
-        total[hit] = (
-            bound[hit]
-            + np.where(on_a, 0.0, trail[:, a])[hit]
-            - np.where(on_b, 0.0, trail[:, b])[hit]
-        )
+        total[hit] = bound[hit] + np.where(on_a, 0.0, ta)[hit] - np.where(on_b, 0.0, tb)[hit]
     return total * (-0.25 / np.pi)
 
 
