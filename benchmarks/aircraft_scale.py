@@ -62,6 +62,7 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ[_var] = "1"  # one BLAS thread, set before numpy is imported (children inherit)
 
 import argparse  # noqa: E402
+import gc  # noqa: E402
 import importlib  # noqa: E402
 import json  # noqa: E402
 import subprocess  # noqa: E402
@@ -218,11 +219,14 @@ def measure(name, path) -> dict:
 
 def import_reader() -> float:
     """Seconds to import the deck reader's libraries (pyNastran's BDF, which `read_deck`
-    imports on first use so that the CLI starts fast): library start-up, not deck reading, as
-    the imports of OpenMDAO and SciPy above it (``cli_startup.py`` measures start-up)."""
+    imports on first use so that the CLI starts fast) and to collect after them: library
+    start-up, not deck reading, as the imports of OpenMDAO and SciPy above it
+    (``cli_startup.py`` measures start-up). Without the collection the full one that the
+    imports' objects make due lands in a later stage (Goland's totals: +0.05 s)."""
     start = time.perf_counter()
     importlib.import_module("pyNastran.bdf.bdf")
     importlib.import_module("cpylog")
+    gc.collect()  # the imports' own collection, not one due later in a timed stage
     return time.perf_counter() - start
 
 
