@@ -53,12 +53,12 @@ def test_check_totals_of_the_nested_problem():
 @pytest.mark.verification
 @needs_ipopt
 def test_slsqp_and_ipopt_same_mass(tmp_path):
-    """Both drivers at once (90-180 s each, one core each), one-thread BLAS as in CI: the same
-    mass to 1.5e-6 and objective to 1.2e-6 (measured; 2.1e-9 on another round-off path of
-    IPOPT, tol 1e-6, with earlier code); the issue asks 1e-4 of the weight: the test allows
-    10x the worst seen (1.6e-6). Active within ACTIVE_TOL 1e-5: 72 stress aggregates with
-    SLSQP, 37 with IPOPT (its others a few 1e-6 inside; docs/sizing.md); the issue asks at
-    least one."""
+    """Both drivers at once (70-180 s each, one core each), one-thread BLAS as in CI: the same
+    mass to 1.3e-9 and objective to 2.2e-7 (measured; 1.5e-6 / 1.2e-6 and 2.1e-9 on other
+    round-off paths of IPOPT, tol 1e-6, with earlier code); the issue asks 1e-4 of the weight:
+    the test allows 10x the worst seen (1.6e-6). Active within ACTIVE_TOL 1e-5: 72 stress
+    aggregates with SLSQP, 37 - 72 with IPOPT (its others a few 1e-6 inside;
+    docs/sizing.md); the issue asks at least one."""
     script = ROOT / "run_scripts" / "size_shell_wing.py"
     runs = {}
     for driver in ("slsqp", "ipopt"):
