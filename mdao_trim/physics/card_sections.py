@@ -115,9 +115,13 @@ def shell_section(prop, materials, zoffs=0.0):
             raise ValueError(f"{prop.name}: thickness T = {t} must be > 0 (a shell needs one)")
         mats = {k: prop.get(k) for k in ("MID1", "MID2", "MID3")}
         got = {k: _material(materials, m, prop.name) for k, m in mats.items() if m}
-        q1 = plane_material(got["MID1"])[0] if "MID1" in got else None
-        q2 = plane_material(got["MID2"])[0] if "MID2" in got else None
-        g3 = plane_material(got["MID3"])[1] if "MID3" in got else None
+        plane = {}  # MID1 = MID2 = MID3 as a rule: each material's matrices once
+        for k, m in mats.items():
+            if m and m not in plane:
+                plane[m] = plane_material(got[k])
+        q1 = plane[mats["MID1"]][0] if "MID1" in got else None
+        q2 = plane[mats["MID2"]][0] if "MID2" in got else None
+        g3 = plane[mats["MID3"]][1] if "MID3" in got else None
         abd, shear = laminate.pshell(
             t, q1, q2, prop.get("BEND", 1.0), g3, prop.get("TST", 5.0 / 6.0), zoffs
         )
