@@ -67,7 +67,8 @@ def read_structure(model, case_sets: bool = True, subcase: int | None = None) ->
     grids, spcs = _grids(model, bad)
     xyz = {g.id: g.xyz for g in grids}
     sticks = [e for e in _cbars(model) if _is_stick(model, e)]
-    bars = [b for b in (_bar(model, e, xyz, bad) for e in sticks) if b is not None]
+    checked: set = set()  # PBARs whose fields and MAT1 are checked
+    bars = [b for b in (_bar(model, e, xyz, bad, checked) for e in sticks) if b is not None]
     stick_ids = {e.eid for e in sticks}
     others = [
         e
@@ -176,7 +177,7 @@ def _cbars(model):
     return [e for _, e in sorted(model.elements.items()) if e.type == "CBAR"]
 
 
-def _bar(model, elem, xyz, bad: list[tuple]) -> Bar | None:
+def _bar(model, elem, xyz, bad: list[tuple], checked: set) -> Bar | None:
     eid = elem.eid
     ga, gb = int(elem.ga), int(elem.gb)
     offt = elem.offt or "GGG"
@@ -188,13 +189,14 @@ def _bar(model, elem, xyz, bad: list[tuple]) -> Bar | None:
     if mat is None or mat.type != "MAT1" or mat.e is None:
         bad.append((getattr(mat, "type", "missing material"), prop.mid, "MAT1 with E"))
         return None
-    _check_nonnegative(f"PBAR {prop.pid}", A=prop.A, I1=prop.i1, I2=prop.i2, J=prop.j)
-    _check_nonnegative(f"MAT1 {mat.mid}", E=mat.e, G=mat.g, RHO=mat.rho)
-    if not np.isfinite(prop.nsm or 0.0):
-        raise ValueError(f"PBAR {prop.pid}: NSM = {prop.nsm} must be finite")
-    axes_a = grid_axes(model, ga)
+    if prop.pid not in checked:  # once per PBAR (and its MAT1), not per bar
+        _check_nonnegative(f"PBAR {prop.pid}", A=prop.A, I1=prop.i1, I2=prop.i2, J=prop.j)
+        _check_nonnegative(f"MAT1 {mat.mid}", E=mat.e, G=mat.g, RHO=mat.rho)
+        if not np.isfinite(prop.nsm or 0.0):
+            raise ValueError(f"PBAR {prop.pid}: NSM = {prop.nsm} must be finite")
+        checked.add(prop.pid)
     if elem.x is not None and not np.isnan(np.asarray(elem.x, dtype=float)).all():
-        v = axes_a.T @ np.asarray(elem.x, dtype=float)  # in the CD system of GA
+        v = _cd_to_basic(model, ga, elem.x)  # in the CD system of GA
     elif elem.g0 is not None:
         if int(elem.g0) not in xyz:
             raise ValueError(f"CBAR {eid}: G0 = {elem.g0} is not a GRID (orientation by G0)")
@@ -207,8 +209,8 @@ def _bar(model, elem, xyz, bad: list[tuple]) -> Bar | None:
         ga=ga,
         gb=gb,
         v=v,
-        wa=axes_a.T @ np.asarray(elem.wa, dtype=float),
-        wb=grid_axes(model, gb).T @ np.asarray(elem.wb, dtype=float),
+        wa=_cd_to_basic(model, ga, elem.wa),
+        wb=_cd_to_basic(model, gb, elem.wb),
         A=prop.A,
         I1=prop.i1,
         I2=prop.i2,
@@ -221,6 +223,12 @@ def _bar(model, elem, xyz, bad: list[tuple]) -> Bar | None:
         alpha=mat.a or 0.0,
         tref=mat.tref or 0.0,
     )
+
+
+def _cd_to_basic(model, nid, vector) -> np.ndarray:
+    """A vector given in grid ``nid``'s displacement system (CD), in basic."""
+    vector = np.asarray(vector, dtype=float)
+    return grid_axes(model, nid).T @ vector if model.nodes[nid].cd else vector
 
 
 def _masses(model, xyz, bad: list[tuple]) -> tuple[list[Conm2], list[Cmass2]]:
