@@ -1,7 +1,7 @@
 """``mdao-trim study NAME [--json OUT] [--plots DIR] [--cf VALUE]``, ``mdao-trim study --list``,
-and ``mdao-trim study --deck DECK --problem min-hm|min-cdi|min-wrbm|min-monitor [--monitor NAME]
-[--subcase N] [--units L,F] [--unlink] [--flap-deg D] [--hm-max HM] [--wing-group G]`` (the
-generic problems on any deck)."""
+and ``mdao-trim study --deck DECK --problem min-hm|min-cdi|min-cd|min-wrbm|min-monitor
+[--monitor NAME] [--subcase N] [--units L,F] [--unlink] [--flap-deg D] [--hm-max HM] [--tc T/C]
+[--wing-group G]`` (the generic problems on any deck)."""
 
 import sys
 
@@ -30,7 +30,7 @@ def add_parser(subparsers):
     deck = p.add_argument_group("the generic problems on your own SOL 144 deck")
     deck.add_argument("--deck", metavar="DECK", help="a SOL 144 deck instead of a study NAME")
     deck.add_argument("--problem", default="min-hm",
-                      help="min-hm, min-cdi, min-wrbm or min-monitor")  # fmt: skip
+                      help="min-hm, min-cdi, min-cd, min-wrbm or min-monitor")  # fmt: skip
     deck.add_argument("--monitor", metavar="NAME[:COMPONENT]",
                       help="the monitor point of min-monitor, e.g. WGAL4 or WROOT:CMX")  # fmt: skip
     deck.add_argument("--subcase", type=int, help="the subcase (default the first)")
@@ -41,6 +41,8 @@ def add_parser(subparsers):
     deck.add_argument("--flap-deg", type=positive_number, default=10.0, help=flap)
     deck.add_argument("--hm-max", type=positive_number,
                       help="|HM| bound of every surface [force*length of --units]")  # fmt: skip
+    tc = "thickness ratio of the wing sections (min-cd's profile drag)"
+    deck.add_argument("--tc", type=positive_number, metavar="T/C", help=tc)
     deck.add_argument("--wing-group", type=int, default=1,
                       help="CAERO1 IGID of the wing (WRBM strips; default 1)")  # fmt: skip
     p.set_defaults(func=run)
@@ -133,7 +135,7 @@ def _deck_study(args):
     return deck_study(
         args.deck, args.problem, subcase=args.subcase, units=parse_units(args.units),
         unlink=args.unlink, flap_deg=args.flap_deg, hm_max=args.hm_max,
-        wing_group=args.wing_group, monitor=args.monitor,
+        wing_group=args.wing_group, monitor=args.monitor, t_over_c=args.tc, cf=args.cf,
     )  # fmt: skip
 
 

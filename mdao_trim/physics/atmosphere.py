@@ -1,4 +1,4 @@
-"""U.S. Standard Atmosphere, 1976 (NOAA/NASA/USAF, NOAA-S/T 76-1562), 0 to 86 km geometric.
+"""U.S. Standard Atmosphere, 1976 (NOAA/NASA/USAF, NOAA-S/T 76-1562), -5 to 86 km geometric.
 
 Below 86 km the standard is seven layers in which the temperature is linear in *geopotential*
 altitude ``H``; pressure follows from hydrostatic balance with constant ``g0`` and mean molecular
@@ -13,6 +13,7 @@ temperature; it equals the kinetic one below 80 km and exceeds it by at most 0.0
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import brentq
 
 G0 = 9.80665  # m/s^2, standard gravity
 R_STAR = 8.31432  # J/(mol K), the 1976 standard's universal gas constant (not CODATA)
@@ -31,6 +32,7 @@ _H_BASE = np.array([0.0, 11000.0, 20000.0, 32000.0, 47000.0, 51000.0, 71000.0])
 _LAPSE = np.array([-6.5e-3, 0.0, 1.0e-3, 2.8e-3, 0.0, -2.8e-3, -2.0e-3])
 H_MAX = 84852.0  # m geopotential, the top of the seventh layer (86 km geometric)
 Z_MAX = 86000.0  # m geometric
+Z_MIN = -5000.0  # m geometric: the standard's tables start there (the troposphere's lapse)
 
 FT = 0.3048  # m, exact
 LBF = 4.4482216152605  # N, exact
@@ -114,8 +116,8 @@ def standard_atmosphere(altitude, geopotential=False):
     Parameters
     ----------
     altitude : float or array_like
-        Altitude in metres, geometric (default, 0 to 86,000 m) or geopotential
-        (``geopotential=True``, 0 to 84,852 m').
+        Altitude in metres, geometric (default, -5,000 to 86,000 m) or geopotential
+        (``geopotential=True``, -5,004 to 84,852 m').
     geopotential : bool
         Whether ``altitude`` is geopotential rather than geometric.
 
@@ -129,11 +131,12 @@ def standard_atmosphere(altitude, geopotential=False):
         If an altitude lies outside the range above (or is not finite).
     """
     alt = np.asarray(altitude, dtype=float)
+    bottom = float(geopotential_altitude(Z_MIN)) if geopotential else Z_MIN
     top, kind = (H_MAX, "geopotential") if geopotential else (Z_MAX, "geometric")
-    if not np.all(np.isfinite(alt)) or np.any(alt < 0.0) or np.any(alt > top):
+    if not np.all(np.isfinite(alt)) or np.any(alt < bottom) or np.any(alt > top):
         raise ValueError(
-            f"standard_atmosphere: {kind} altitude must lie in [0, {top:.0f}] m "
-            f"(U.S. Standard Atmosphere 1976 below 86 km); got {altitude!r}"
+            f"standard_atmosphere: {kind} altitude must lie in [{bottom:.0f}, {top:.0f}] m "
+            f"(U.S. Standard Atmosphere 1976, -5 to 86 km); got {altitude!r}"
         )
     h = alt if geopotential else geopotential_altitude(alt)
     # Geometric 86 km maps a hair above the rounded 84.852 km; it stays in the top layer.
@@ -178,7 +181,7 @@ def flight_condition(altitude_ft, mach):
     Parameters
     ----------
     altitude_ft : float or array_like
-        Geometric altitude [ft], 0 to 282,152 ft (86 km).
+        Geometric altitude [ft], -16,404 to 282,152 ft (-5 to 86 km).
     mach : float or array_like
         Free-stream Mach number, >= 0; broadcast against ``altitude_ft``.
 
@@ -199,3 +202,23 @@ def flight_condition(altitude_ft, mach):
         temperature=atm.temperature,
         mach=np.broadcast_to(mach, v.shape).copy(),
     )
+
+
+def pressure_altitude(pressure) -> float:
+    """Geometric altitude [m] at which the standard atmosphere has static ``pressure`` [Pa].
+
+    Raises
+    ------
+    ValueError
+        A pressure outside the standard's -5 to 86 km.
+    """
+    p = float(pressure)
+    top, bottom = (float(standard_atmosphere(z).pressure) for z in (Z_MAX, Z_MIN))
+    if not top <= p <= bottom:
+        raise ValueError(
+            f"static pressure {p:.6g} Pa is outside the standard atmosphere's {top:.4g} - "
+            f"{bottom:.6g} Pa (-5 to 86 km)"
+        )
+    # pressure falls monotonically with altitude: one bracketed root
+    return float(brentq(lambda z: float(standard_atmosphere(z).pressure) - p, Z_MIN, Z_MAX,
+                        xtol=1e-9, rtol=4 * np.finfo(float).eps))  # fmt: skip

@@ -24,11 +24,13 @@ from mdao_trim.optimize.schedules import (
 )
 from mdao_trim.physics.conditioning import check_finite
 from mdao_trim.sol144 import Sol144Case
+from mdao_trim.studies.deck_drag import deck_profile_drag
 
 #: problem name -> description
 DECK_PROBLEMS = {
     "min-hm": "minimum sum |HM| (control power), LP",
     "min-cdi": "minimum induced drag at the trimmed condition, QP",
+    "min-cd": "minimum total drag (induced + the paper's profile drag; needs --tc), QP",
     "min-wrbm": "minimum wing-root bending moment of the wing group, LP",
     "min-monitor": "minimum |load| of an aerodynamic monitor point (e.g. a wing-root MX), LP",
 }
@@ -63,22 +65,35 @@ def deck_model(path, subcase=None, units=None, unlink=False, wing_group=1):
 
 
 def deck_study(path, problem, subcase=None, units=None, unlink=False, flap_deg=10.0,
-               hm_max=None, wing_group=1, monitor=None):  # fmt: skip
+               hm_max=None, wing_group=1, monitor=None, t_over_c=None, cf=None):  # fmt: skip
     """Run ``problem`` (`DECK_PROBLEMS`) on a deck: (the study's JSON, the aero model).
 
     ``flap_deg`` bounds every design surface, ``hm_max`` (deck units) every |HM|;
-    ``monitor`` is ``"NAME"`` or ``"NAME:CMX"``, the point of ``min-monitor``.
+    ``monitor`` is ``"NAME"`` or ``"NAME:CMX"``, the point of ``min-monitor``; ``t_over_c``
+    and ``cf`` the wing sections' thickness ratio and skin friction of ``min-cd``
+    (`deck_drag.deck_profile_drag`; cf default van Driest II at the subcase's condition).
     """
     if problem not in DECK_PROBLEMS:
         raise ValueError(f"--problem {problem!r}: choose from {', '.join(DECK_PROBLEMS)}")
+    if problem == "min-cd" and t_over_c is None:
+        raise ValueError("--problem min-cd needs --tc T/C, the wing sections' thickness ratio "
+                         "(the profile drag's form factor; a deck has no airfoil)")  # fmt: skip
     case, model = deck_model(path, subcase, units, unlink, wing_group)
     limits = Limits(flap_deg=flap_deg, hm_max=hm_max)
-    drag = {"CDi": model.induced_drag()} if problem == "min-cdi" else None
+    drag, profile = None, None
+    if problem in ("min-cdi", "min-cd"):
+        drag = {"CDi": model.induced_drag()}
+    if problem == "min-cd":
+        profile = deck_profile_drag(case, model.wing_strips, t_over_c, cf)
+        drag["CDp"] = model.profile_drag(profile.cd0, profile.cd2)
     schedule = FlapSchedule(model, limits, drag)
     if problem == "min-hm":
         result = min_abs_hinge_moments(schedule)
     elif problem == "min-cdi":
         result = min_drag(schedule, ["CDi"], name="min CDi")
+    elif problem == "min-cd":
+        result = min_drag(schedule, ["CDi", "CDp"], name="min CD")
+        result.extra["profile_drag"] = profile.to_json() | {"t_over_c": t_over_c}
     elif problem == "min-wrbm":
         result = min_wrbm(schedule)
     else:

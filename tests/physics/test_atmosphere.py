@@ -18,6 +18,7 @@ from mdao_trim.physics.atmosphere import (
     flight_condition,
     geometric_altitude,
     geopotential_altitude,
+    pressure_altitude,
     standard_atmosphere,
     sutherland_viscosity,
 )
@@ -93,9 +94,9 @@ def test_vectorized_and_continuous_at_layer_bases():
 @pytest.mark.parametrize(
     "alt, geo, match",
     [
-        (-1.0, False, r"\[0, 86000\] m"),
+        (-5001.0, False, r"\[-5000, 86000\] m"),
         (86001.0, False, "geometric"),
-        (84853.0, True, r"geopotential altitude must lie in \[0, 84852\] m"),
+        (84853.0, True, r"geopotential altitude must lie in \[-5004, 84852\] m"),
         (np.nan, False, "86000"),
         ([0.0, 9e4], False, "86000"),
     ],
@@ -129,3 +130,17 @@ def test_flight_condition_broadcasts_and_checks():
         sutherland_viscosity(-5.0)
     with pytest.raises(ValueError, match="86000"):
         flight_condition(300000.0, 0.5)
+
+
+def test_below_sea_level_and_the_pressure_altitude():
+    """The 1976 standard's tables start at -5 km, the troposphere's lapse continued: 320.676
+    K there; `pressure_altitude` inverts the pressure over -5 to 86 km (to 1e-9 m) and refuses
+    a pressure outside it."""
+    assert float(standard_atmosphere(-5000.0).temperature) == pytest.approx(320.676, abs=1e-3)
+    for z in (-5000.0, -100.0, 0.0, 6096.0, 11000.0, 20000.0, 51000.0, 86000.0):
+        assert pressure_altitude(float(standard_atmosphere(z).pressure)) == pytest.approx(
+            z, abs=1e-6
+        )
+    for p in (2.0e5, 0.3):
+        with pytest.raises(ValueError, match="outside the standard atmosphere"):
+            pressure_altitude(p)

@@ -6,11 +6,14 @@ import numpy as np
 import pytest
 
 from mdao_trim.cli import main
+from mdao_trim.data import CASES
 from mdao_trim.model.nastran import read_deck
 from mdao_trim.optimize.linear_model import LinearPerformanceModel
+from mdao_trim.physics.atmosphere import flight_condition
 from mdao_trim.sol144 import Sol144Case
+from mdao_trim.studies.deck_drag import deck_profile_drag
 from mdao_trim.studies.deck_study import deck_model, deck_study
-from mdao_trim.studies.goland import goland
+from mdao_trim.studies.goland import goland, skin_friction
 from tests.optional import needs_shared, shared_model
 
 
@@ -101,3 +104,65 @@ def test_freedom_wing_root_monitor_point_and_its_minimum():
     with pytest.raises(ValueError, match="prints \\['CMX'\\], not 'CZ'"):
         deck_study(shared_model("freedom/freedlm.bdf"), "min-monitor", unlink=True,
                    monitor="WGAL4:CZ")  # fmt: skip
+
+
+def _goland_at(tmp_path, q):
+    """The embedded Goland deck with its TRIM q replaced (lbf/ft^2)."""
+    text = CASES["goland"].read_text()
+    old = "TRIM    1       .7      322.    "
+    assert old in text
+    path = tmp_path / "goland_q.bdf"
+    path.write_text(text.replace(old, f"TRIM    1       .7      {q:<8.4f}"))
+    return path
+
+
+def test_min_cd_skin_friction_from_the_decks_q_and_mach(tmp_path):
+    """The deck's TRIM q and Mach give the static pressure, its standard-atmosphere altitude
+    and van Driest II on each wing strip's chord: with the q of 20,000 ft at Mach 0.7 the
+    Goland deck's cf is the named studies' `goland.skin_friction()` (20,000 ft on the 6 ft
+    chord) to 9.4e-9 (measured: the card's q 333.8333 is 8e-8 off 333.83332671), at 6096 m to
+    0.5 mm; unswept strips' cd2 is 0.38 cd0 (Eq 39)."""
+    q = float(flight_condition(20_000.0, 0.7).q)
+    case, model = deck_model(_goland_at(tmp_path, q))
+    drag = deck_profile_drag(case, model.wing_strips, 0.105)
+    assert drag.altitude_m == pytest.approx(6096.0, abs=1e-3)
+    np.testing.assert_allclose(drag.cf, skin_friction(), rtol=2e-8)
+    np.testing.assert_allclose(drag.cd2, 0.38 * drag.cd0, rtol=1e-14)
+    assert np.all(drag.sweep_deg == 0.0) and drag.cf.size == model.wing_strips.size
+
+
+def test_min_cd_is_the_least_total_drag_and_min_cdi_without_friction():
+    """Goland's 20 flaps: the min CD schedule's CDi + CDp is below that of the min CDi schedule
+    and of the deck's zero flaps, and the JSON's CD is the model's at its flaps; with cf = 0
+    (no profile drag) min CD is min CDi."""
+    path = CASES["goland"]
+    case, model = deck_model(path)
+    drag = deck_profile_drag(case, model.wing_strips, 0.105)
+    total = model.induced_drag() + model.profile_drag(drag.cd0, drag.cd2)
+    best = deck_study(path, "min-cd", t_over_c=0.105)[0]["cases"][0]
+    induced = deck_study(path, "min-cdi")[0]["cases"][0]
+    at = {k: float(total(np.radians(c["flaps_deg"]))) for k, c in (("cd", best), ("cdi", induced))}
+    assert best["status"] == "optimal" and best["CD"] == pytest.approx(at["cd"], rel=1e-10)
+    assert at["cd"] < at["cdi"] and at["cd"] < float(total(np.zeros(len(best["flaps_deg"]))))
+    assert best["profile_drag"]["t_over_c"] == 0.105 and best["CDp"] > 0.0
+    frictionless = deck_study(path, "min-cd", t_over_c=0.105, cf=0.0)[0]["cases"][0]
+    np.testing.assert_allclose(frictionless["flaps_deg"], induced["flaps_deg"], atol=1e-6)
+
+
+def test_min_cd_refuses_what_it_cannot_compute(tmp_path):
+    path = CASES["goland"]
+    with pytest.raises(ValueError, match="needs --tc T/C"):
+        deck_study(path, "min-cd")
+    with pytest.raises(ValueError, match=r"t/c must be in \(0, 1\)"):
+        deck_study(path, "min-cd", t_over_c=1.5)
+    with pytest.raises(ValueError, match="give the skin friction with --cf"):
+        deck_study(_goland_at(tmp_path, 1e-4), "min-cd", t_over_c=0.1)  # p 2e-4 lbf/ft^2
+
+
+def test_study_deck_min_cd_command(tmp_path):
+    out = tmp_path / "cd.json"
+    argv = ["study", "--deck", str(CASES["goland"]), "--problem", "min-cd", "--tc", "0.105"]
+    assert main(argv + ["--json", str(out)]) == 0
+    (case,) = json.loads(out.read_text())["cases"]
+    assert case["CD"] == pytest.approx(case["CDi"] + case["CDp"], rel=1e-12)
+    assert 5000.0 < case["profile_drag"]["pressure_altitude_m"] < 7000.0
