@@ -4,6 +4,7 @@ and ``mdao-trim study --deck DECK --problem min-hm|min-cdi|min-cd|min-wrbm|min-m
 [--wing-group G]`` (the generic problems on any deck)."""
 
 import sys
+from pathlib import Path
 
 from mdao_trim.cli.options import add_units, nonnegative_number, parse_units, positive_number
 from mdao_trim.cli.outputs import Outputs, json_renderer
@@ -28,7 +29,8 @@ def add_parser(subparsers):
         help="turbulent skin-friction coefficient instead of van Driest II (0: inviscid)",
     )
     deck = p.add_argument_group("the generic problems on your own SOL 144 deck")
-    deck.add_argument("--deck", metavar="DECK", help="a SOL 144 deck instead of a study NAME")
+    embedded = "a SOL 144 deck (or 'goland', 'bwb': embedded) instead of a study NAME"
+    deck.add_argument("--deck", metavar="DECK", help=embedded)
     deck.add_argument("--problem", default="min-hm",
                       help="min-hm, min-cdi, min-cd, min-wrbm or min-monitor")  # fmt: skip
     deck.add_argument("--monitor", metavar="NAME[:COMPONENT]",
@@ -124,16 +126,16 @@ def run(args):
 
 def _deck_study(args):
     """The study JSON and aero model of ``--deck``."""
-    from pathlib import Path
-
+    from mdao_trim.data import CASES
     from mdao_trim.studies.deck_study import DECK_PROBLEMS, deck_study
 
     if args.problem not in DECK_PROBLEMS:
         raise ValueError(f"--problem {args.problem!r}: choose from {', '.join(DECK_PROBLEMS)}")
-    if not Path(args.deck).is_file():
-        raise FileNotFoundError(f"--deck {args.deck}: no such file")
+    deck = CASES.get(args.deck, Path(args.deck))  # an embedded case by name, as sol144's
+    if not deck.is_file():
+        raise FileNotFoundError(f"--deck {args.deck}: no such file (or one of {sorted(CASES)})")
     return deck_study(
-        args.deck, args.problem, subcase=args.subcase, units=parse_units(args.units),
+        deck, args.problem, subcase=args.subcase, units=parse_units(args.units),
         unlink=args.unlink, flap_deg=args.flap_deg, hm_max=args.hm_max,
         wing_group=args.wing_group, monitor=args.monitor, t_over_c=args.tc, cf=args.cf,
     )  # fmt: skip

@@ -161,7 +161,7 @@ def test_min_cd_refuses_what_it_cannot_compute(tmp_path):
 
 def test_study_deck_min_cd_command(tmp_path):
     out = tmp_path / "cd.json"
-    argv = ["study", "--deck", str(CASES["goland"]), "--problem", "min-cd", "--tc", "0.105"]
+    argv = ["study", "--deck", "goland", "--problem", "min-cd", "--tc", "0.105"]  # embedded
     assert main(argv + ["--json", str(out)]) == 0
     (case,) = json.loads(out.read_text())["cases"]
     assert case["CD"] == pytest.approx(case["CDi"] + case["CDp"], rel=1e-12)
