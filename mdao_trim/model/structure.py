@@ -1,8 +1,9 @@
-"""Structural model: grids, bars, concentrated masses, rigid elements, constraints.
+"""Structural model: grids, bars, and the `Structure` that holds every record of a model.
 
 Plain dataclasses, no OpenMDAO. Every position, vector and offset is in the basic
 (global rectangular) coordinate system; a grid's displacement system (NASTRAN CD) is given by
-its axes in basic at the grid. The other element families, properties and materials are the
+its axes in basic at the grid. Concentrated masses, RBE2, SPC1 and SUPORT are the records of
+`mdao_trim.model.grid_records`; the other element families, properties and materials are the
 plain records of `mdao_trim.model.cards`. Units are whatever consistent set the model uses
 (e.g. lbf-ft-s); masses are given in input units and converted to mass by
 ``Structure.wtmass`` (NASTRAN PARAM WTMASS), which multiplies every mass term, as NASTRAN does.
@@ -16,34 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from mdao_trim.model.cards import Card, ElementBatch, MpcEquation, Rbar, Rbe3
-from mdao_trim.model.limits import check_coordinates
-
-COMPONENTS = "123456"
-_COMPONENT_SET = frozenset(COMPONENTS)
-
-
-def parse_components(components: str | int, card: str) -> tuple[int, ...]:
-    """Turn a NASTRAN component string such as ``"1246"`` into sorted unique ints 1..6.
-
-    Parameters
-    ----------
-    components : str or int
-        Digits 1-6 (translations 1-3, rotations 4-6).
-    card : str
-        Card name and id for the error message.
-    """
-    digits = set(str(components).strip())
-    if not digits or not digits <= _COMPONENT_SET:
-        raise ValueError(f"{card}: components {components!r} must be digits 1-6, e.g. '1246'")
-    return tuple(sorted(map(int, digits)))
-
-
-def _vec3(value, what: str) -> np.ndarray:
-    arr = np.asarray(value, dtype=float).reshape(-1)
-    if arr.shape != (3,):
-        raise ValueError(f"{what}: needs 3 finite numbers, got {value!r}")
-    check_coordinates(arr, what)
-    return arr
+from mdao_trim.model.grid_records import Cmass2, Conm2, Rbe2, Spc1, Suport, vec3
 
 
 @dataclass
@@ -59,7 +33,7 @@ class Grid:
     axes: np.ndarray | None = None
 
     def __post_init__(self):
-        self.xyz = _vec3(self.xyz, f"GRID {self.id} position")
+        self.xyz = vec3(self.xyz, f"GRID {self.id} position")
         if self.axes is not None:
             self.axes = np.asarray(self.axes, dtype=float).reshape(3, 3)
 
@@ -111,9 +85,9 @@ class Bar:
 
     def __post_init__(self):
         card = f"CBAR {self.id}"
-        self.v = _vec3(self.v, f"{card} orientation vector")
-        self.wa = _vec3(self.wa, f"{card} offset WA")
-        self.wb = _vec3(self.wb, f"{card} offset WB")
+        self.v = vec3(self.v, f"{card} orientation vector")
+        self.wa = vec3(self.wa, f"{card} offset WA")
+        self.wb = vec3(self.wb, f"{card} offset WB")
         for name in ("A", "I1", "I2", "J", "rho", "nsm"):
             val = float(getattr(self, name))
             if not math.isfinite(val) or (name != "nsm" and val < 0.0):
@@ -121,90 +95,6 @@ class Bar:
         for name in ("E", "G"):
             if not float(getattr(self, name)) > 0.0:
                 raise ValueError(f"{card}: {name} must be > 0 (MAT1 of its PBAR)")
-
-
-@dataclass
-class Conm2:
-    """Concentrated mass (NASTRAN CONM2) on a grid.
-
-    ``offset`` is the vector from the grid to the mass c.g. in basic (length), ``inertia``
-    the 3x3 inertia tensor about the c.g. in basic axes (input mass * length^2; a tensor,
-    i.e. off-diagonals are minus the products of inertia I21, I31, I32 of the card).
-    """
-
-    id: int
-    grid: int
-    mass: float
-    offset: np.ndarray = field(default_factory=lambda: np.zeros(3))
-    inertia: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))
-
-    def __post_init__(self):
-        self.offset = _vec3(self.offset, f"CONM2 {self.id} offset")
-        inertia = self.inertia = np.asarray(self.inertia, dtype=float)
-        if not math.isfinite(self.mass) or not np.isfinite(inertia).all():
-            raise ValueError(f"CONM2 {self.id}: mass and inertia must be finite")
-        # np.allclose(inertia, inertia.T) (its default tolerances) for finite values
-        if (
-            inertia.shape != (3, 3)
-            or not (abs(inertia - inertia.T) <= 1e-8 + 1e-5 * abs(inertia.T)).all()
-        ):
-            raise ValueError(f"CONM2 {self.id}: inertia must be a symmetric 3x3 tensor")
-
-
-@dataclass
-class Cmass2:
-    """Scalar mass (NASTRAN CMASS2) on one component (1-6) of a grid, input mass units."""
-
-    id: int
-    grid: int
-    component: int
-    mass: float
-
-    def __post_init__(self):
-        if self.component not in range(1, 7) or not math.isfinite(self.mass):
-            raise ValueError(f"CMASS2 {self.id}: component must be 1-6 and mass finite")
-
-
-@dataclass
-class Rbe2:
-    """Rigid element (NASTRAN RBE2): components of the dependent grids follow grid ``gn``."""
-
-    id: int
-    gn: int
-    components: tuple[int, ...]
-    dependent: tuple[int, ...]
-
-    def __post_init__(self):
-        self.components = parse_components("".join(map(str, self.components)), f"RBE2 {self.id}")
-        self.dependent = tuple(int(g) for g in self.dependent)
-        if not self.dependent or self.gn in self.dependent:
-            raise ValueError(f"RBE2 {self.id}: needs dependent grids other than GN {self.gn}")
-
-
-@dataclass
-class Spc1:
-    """Single-point constraints (NASTRAN SPC1, zero displacement) of a set ``id``."""
-
-    id: int
-    components: tuple[int, ...]
-    grids: tuple[int, ...]
-
-    def __post_init__(self):
-        self.components = parse_components("".join(map(str, self.components)), f"SPC1 {self.id}")
-        self.grids = tuple(int(g) for g in self.grids)
-
-
-@dataclass
-class Suport:
-    """Support (NASTRAN SUPORT/SUPORT1): components of a grid in the r-set."""
-
-    grid: int
-    components: tuple[int, ...]
-
-    def __post_init__(self):
-        self.components = parse_components(
-            "".join(map(str, self.components)), f"SUPORT on grid {self.grid}"
-        )
 
 
 @dataclass

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from mdao_trim.model.structure import parse_components
+from mdao_trim.model.grid_records import parse_components
 
 _NAMES = ("T1", "T2", "T3", "R1", "R2", "R3")
 

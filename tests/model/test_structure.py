@@ -3,17 +3,8 @@
 import numpy as np
 import pytest
 
-from mdao_trim.model.structure import (
-    Bar,
-    Cmass2,
-    Conm2,
-    Grid,
-    Rbe2,
-    Spc1,
-    Structure,
-    Suport,
-    parse_components,
-)
+from mdao_trim.model.grid_records import Cmass2, Conm2, Rbe2, Spc1, Suport
+from mdao_trim.model.structure import Bar, Grid, Structure
 
 PROPS = dict(A=1.0, I1=2.0, I2=3.0, J=4.0, E=1.0e7, G=1.0e6)
 
@@ -75,14 +66,6 @@ def test_nan_and_bad_values():
         Structure(grids() + [Grid(1, [1, 1, 1])])
     with pytest.raises(ValueError, match="WTMASS"):
         Structure(grids(), wtmass=0.0)
-    with pytest.raises(ValueError, match="CMASS2 3"):
-        Cmass2(3, 1, 7, 1.0)
-    with pytest.raises(ValueError, match="CONM2 3: inertia must be a symmetric"):
-        Conm2(3, 1, 1.0, inertia=[[1, 2, 0], [0, 1, 0], [0, 0, 1]])
-    with pytest.raises(ValueError, match="SPC1 2: components '127'"):
-        parse_components("127", "SPC1 2")
-    with pytest.raises(ValueError, match="RBE2 6: needs dependent grids"):
-        Rbe2(6, 1, "123", (1,))
 
 
 def test_the_first_bad_bar_is_named():
@@ -95,11 +78,3 @@ def test_the_first_bad_bar_is_named():
         Structure(grids(), bars=[good, short, parallel])
     with pytest.raises(ValueError, match="CBAR 204: zero length"):
         Structure(grids(), bars=[good, Bar(204, 3, 3, [0, 0, 1], **PROPS)])
-
-
-def test_conm2_inertia_checks():
-    with pytest.raises(ValueError, match="CONM2 3: mass and inertia must be finite"):
-        Conm2(3, 1, 1.0, inertia=np.diag([1.0, np.nan, 1.0]))
-    with pytest.raises(ValueError, match="CONM2 3: inertia must be a symmetric 3x3"):
-        Conm2(3, 1, 1.0, inertia=np.eye(2))
-    Conm2(3, 1, 1.0, inertia=[[1.0, 0.1, 0], [0.1 + 1e-9, 1, 0], [0, 0, 1]])  # within allclose

@@ -7,7 +7,8 @@ builds the RBAR and MPC cards of MSC's HA144F with pyNastran.
 import numpy as np
 import pytest
 
-from mdao_trim.model.structure import Grid, Rbe2, Structure
+from mdao_trim.model.grid_records import Rbe2
+from mdao_trim.model.structure import Grid, Structure
 from mdao_trim.physics.beam import rigid_offset
 from mdao_trim.physics.constraints import (
     combine,

@@ -5,8 +5,9 @@ import pytest
 import scipy.sparse as sp
 from pyNastran.bdf.bdf import BDF
 
+from mdao_trim.model.grid_records import Cmass2, Conm2, Rbe2, Spc1, Suport
 from mdao_trim.model.nastran.structure import read_structure
-from mdao_trim.model.structure import Bar, Cmass2, Conm2, Grid, Rbe2, Spc1, Structure, Suport
+from mdao_trim.model.structure import Bar, Grid, Structure
 from mdao_trim.physics.fem import assemble
 from mdao_trim.physics.gset_matrices import rigid_body_matrix
 from mdao_trim.physics.spline_flexibility import SplineFlexibility

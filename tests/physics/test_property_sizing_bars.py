@@ -14,9 +14,9 @@ import pytest
 from pyNastran.bdf.bdf import BDF
 
 from mdao_trim.model.cards import Card
+from mdao_trim.model.grid_records import Spc1
 from mdao_trim.model.nastran import read_deck
 from mdao_trim.model.nastran.static import read_static
-from mdao_trim.model.structure import Spc1
 from mdao_trim.physics.fem_general import assemble_general
 from mdao_trim.physics.gset_matrices import rigid_body_matrix
 from mdao_trim.physics.property_fields import Variable, nominal, with_values

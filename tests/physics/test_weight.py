@@ -70,7 +70,8 @@ def test_freedom_weight_generator_matches_nastran(stem):
 
 def test_point_mass_table():
     """A 2-unit mass at (1, 2, 3) about the origin: c.g. and inertias by hand."""
-    from mdao_trim.model.structure import Conm2, Grid, Structure
+    from mdao_trim.model.grid_records import Conm2
+    from mdao_trim.model.structure import Grid, Structure
 
     s = Structure(grids=[Grid(1, [1.0, 2.0, 3.0])], conm2=[Conm2(1, 1, 2.0)], wtmass=0.5)
     system = StaticSystem(s)

@@ -15,21 +15,12 @@ import math
 
 import numpy as np
 
+from mdao_trim.model.grid_records import Cmass2, Conm2, Rbe2, Spc1, Suport, parse_components
 from mdao_trim.model.nastran import elements as element_cards
 from mdao_trim.model.nastran import rigid
 from mdao_trim.model.nastran.coordinates import grid_axes
 from mdao_trim.model.nastran.unsupported import summarize
-from mdao_trim.model.structure import (
-    Bar,
-    Cmass2,
-    Conm2,
-    Grid,
-    Rbe2,
-    Spc1,
-    Structure,
-    Suport,
-    parse_components,
-)
+from mdao_trim.model.structure import Bar, Grid, Structure
 
 # Damping elements do not change a static answer.
 _IGNORED_ELEMENTS = {"CDAMP1", "CDAMP2", "CDAMP3", "CDAMP4", "CDAMP5", "CVISC"}
