@@ -2,7 +2,7 @@
 
 A deck has no airfoil: the wing sections' thickness ratio t/c is the user's (``--tc``). The
 skin friction is the user's (``--cf``) or van Driest II (adiabatic wall, the paper's) at the
-subcase's own flight condition: its TRIM dynamic pressure q and AERO Mach M give the static
+subcase's own flight condition: its TRIM card's dynamic pressure q and Mach M give the static
 pressure ``p = 2 q / (gamma M^2)``, the standard atmosphere at that pressure altitude gives the
 temperature, density and viscosity, and each wing strip's Reynolds number is ``rho V c / mu``
 on its chord (V = M a). Then ``cd0 = Fc cf`` (Eq 37) and ``cd2 = 0.38 cd0 / cos^2`` of the
