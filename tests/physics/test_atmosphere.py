@@ -134,12 +134,12 @@ def test_flight_condition_broadcasts_and_checks():
 
 def test_below_sea_level_and_the_pressure_altitude():
     """The 1976 standard's tables start at -5 km, the troposphere's lapse continued: 320.676
-    K there; `pressure_altitude` inverts the pressure over -5 to 86 km (to 1e-9 m) and refuses
-    a pressure outside it."""
+    K there; `pressure_altitude` inverts the pressure over -5 to 86 km (measured 1.7e-10 m)
+    and refuses a pressure outside it."""
     assert float(standard_atmosphere(-5000.0).temperature) == pytest.approx(320.676, abs=1e-3)
     for z in (-5000.0, -100.0, 0.0, 6096.0, 11000.0, 20000.0, 51000.0, 86000.0):
         assert pressure_altitude(float(standard_atmosphere(z).pressure)) == pytest.approx(
-            z, abs=1e-6
+            z, abs=2e-9
         )
     for p in (2.0e5, 0.3):
         with pytest.raises(ValueError, match="outside the standard atmosphere"):

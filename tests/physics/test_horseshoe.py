@@ -48,5 +48,6 @@ def test_horseshoe_kernel_is_biot_savart_with_shared_corners():
     shared = corner_normalwash(points, normal, corners, 5, 0, shift)
     separate = horseshoe_normalwash(points, normal, a, b)
     assert np.array_equal(shared, separate)  # the same arithmetic per pair
-    np.testing.assert_allclose(shared, expected, rtol=1e-6, atol=1e-7 * np.abs(expected).max())
+    # measured 5.1e-12 relative, 6.0e-15 of the largest (the 1e7 legs' ends)
+    np.testing.assert_allclose(shared, expected, rtol=5e-11, atol=6e-14 * np.abs(expected).max())
     assert shared_corners(a[::-1], b[::-1]) is None  # no b is a later a

@@ -299,5 +299,5 @@ def test_qm6_field_blocks_are_the_full_strain_rows_product(complex_section):
     full = sum((np.swapaxes(r, 1, 2) @ (abd @ r)) * det[:, None, None] for r, det in points)
     for part in (np.real, np.imag) if complex_section else (np.real,):
         scale = np.abs(part(full)).max()
-        assert np.abs(part(k) - part(full)).max() <= 1e-14 * scale
+        assert np.abs(part(k) - part(full)).max() <= 1.5e-15 * scale  # measured 1.8e-16
         assert np.abs(part(k)[:, FIELD_DOF[0][:, None], FIELD_DOF[1]]).max() > 1e-3 * scale

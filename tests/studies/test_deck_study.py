@@ -142,11 +142,11 @@ def test_min_cd_is_the_least_total_drag_and_min_cdi_without_friction():
     best = deck_study(path, "min-cd", t_over_c=0.105)[0]["cases"][0]
     induced = deck_study(path, "min-cdi")[0]["cases"][0]
     at = {k: float(total(np.radians(c["flaps_deg"]))) for k, c in (("cd", best), ("cdi", induced))}
-    assert best["status"] == "optimal" and best["CD"] == pytest.approx(at["cd"], rel=1e-10)
+    assert best["status"] == "optimal" and best["CD"] == pytest.approx(at["cd"], rel=1e-14)
     assert at["cd"] < at["cdi"] and at["cd"] < float(total(np.zeros(len(best["flaps_deg"]))))
     assert best["profile_drag"]["t_over_c"] == 0.105 and best["CDp"] > 0.0
     frictionless = deck_study(path, "min-cd", t_over_c=0.105, cf=0.0)[0]["cases"][0]
-    np.testing.assert_allclose(frictionless["flaps_deg"], induced["flaps_deg"], atol=1e-6)
+    np.testing.assert_allclose(frictionless["flaps_deg"], induced["flaps_deg"], atol=1e-12)
 
 
 def test_min_cd_refuses_what_it_cannot_compute(tmp_path):
@@ -164,5 +164,5 @@ def test_study_deck_min_cd_command(tmp_path):
     argv = ["study", "--deck", "goland", "--problem", "min-cd", "--tc", "0.105"]  # embedded
     assert main(argv + ["--json", str(out)]) == 0
     (case,) = json.loads(out.read_text())["cases"]
-    assert case["CD"] == pytest.approx(case["CDi"] + case["CDp"], rel=1e-12)
+    assert case["CD"] == pytest.approx(case["CDi"] + case["CDp"], rel=1e-14)
     assert 5000.0 < case["profile_drag"]["pressure_altitude_m"] < 7000.0
