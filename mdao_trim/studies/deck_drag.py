@@ -15,7 +15,7 @@ import numpy as np
 from openmdao.utils.units import convert_units
 
 from mdao_trim.physics import friction
-from mdao_trim.physics.atmosphere import GAMMA, pressure_altitude, standard_atmosphere
+from mdao_trim.physics.atmosphere import FT, GAMMA, flight_condition, pressure_altitude
 
 
 @dataclass(frozen=True)
@@ -90,10 +90,11 @@ def deck_profile_drag(case, strips, t_over_c, cf=None) -> DeckProfileDrag:
             altitude = pressure_altitude(pressure)
         except ValueError as error:
             raise ValueError(f"{condition}: {error}; give the skin friction with --cf") from None
-        air = standard_atmosphere(altitude)
-        chord = convert_units(model.strip_chord[strips], units.length, "m")
-        reynolds = air.density * mach * air.speed_of_sound * chord / air.viscosity
-        cf = friction.van_driest_ii(reynolds, mach, air.temperature)
+        day = flight_condition(altitude / FT, mach)  # as the named studies' `skin_friction`
+        reynolds = day.reynolds_per_ft * convert_units(
+            model.strip_chord[strips], units.length, "ft"
+        )
+        cf = friction.van_driest_ii(reynolds, mach, day.temperature)
     cf = np.broadcast_to(np.asarray(cf, dtype=float), strips.shape).copy()
     cd0 = np.asarray(friction.section_cd0(cf, t_over_c), dtype=float)
     cd2 = np.asarray(friction.section_cd2(cd0, sweep), dtype=float)

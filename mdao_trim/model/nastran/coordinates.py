@@ -48,6 +48,12 @@ def grid_axes(bdf_model, nid) -> np.ndarray:
     return point_axes(coordinate_system(bdf_model, node.cd, f"GRID {nid} CD"), node.get_position())
 
 
+def cd_to_basic(bdf_model, nid, vector) -> np.ndarray:
+    """A vector given in grid ``nid``'s displacement system (CD), in basic (as it is for CD 0)."""
+    vector = np.asarray(vector, dtype=float)
+    return grid_axes(bdf_model, nid).T @ vector if bdf_model.nodes[nid].cd else vector
+
+
 def point_axes(coord, xyz) -> np.ndarray:
     """Rows: the local unit vectors of pyNastran system ``coord`` at basic point ``xyz``."""
     beta = coord.beta()  # rows: the system's i, j, k in basic

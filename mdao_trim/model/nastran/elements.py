@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from mdao_trim.model.cards import ELEMENT_GRIDS, Card, ElementBatch
-from mdao_trim.model.nastran.coordinates import coordinate_system, grid_axes
+from mdao_trim.model.nastran.coordinates import cd_to_basic, coordinate_system
 
 PYNASTRAN_BLANK_K = 1.0e8
 """pyNastran 1.3.4 stores a blank PBAR K1/K2 as 1e8; NASTRAN's blank is no shear flexibility."""
@@ -102,20 +102,19 @@ def _bar_fields(model, elem, nids, bad) -> dict:
     offt = (getattr(elem, "offt", None) or "GGG").upper()
     if offt != "GGG":
         bad.append((elem.type, elem.eid, f"OFFT {offt} (offsets in element axes)"))
-    ra, rb = grid_axes(model, nids[0]), grid_axes(model, nids[1])
     if elem.g0:
         if elem.g0 not in model.nodes:
             raise ValueError(f"{elem.type} {elem.eid}: G0 = {elem.g0} is not a GRID")
         # NASTRAN: the vector points from grid GA (not end A) to G0.
         v = model.nodes[elem.g0].get_position() - model.nodes[nids[0]].get_position()
     elif elem.x is not None and not np.isnan(np.asarray(elem.x, dtype=float)).all():
-        v = ra.T @ np.asarray(elem.x, dtype=float)
+        v = cd_to_basic(model, nids[0], elem.x)
     else:
         raise ValueError(f"{elem.type} {elem.eid}: no orientation vector (X1-X3 or G0)")
     wa, wb = (np.zeros(3) if w is None else np.asarray(w, dtype=float) for w in (elem.wa, elem.wb))
     if elem.type == "CBEAM" and (elem.sa or elem.sb):
         bad.append(("CBEAM", elem.eid, "warping grids SA/SB"))
-    return {"v": v, "wa": ra.T @ wa, "wb": rb.T @ wb,
+    return {"v": v, "wa": cd_to_basic(model, nids[0], wa), "wb": cd_to_basic(model, nids[1], wb),
             "pa": int(elem.pa or 0), "pb": int(elem.pb or 0)}  # fmt: skip
 
 

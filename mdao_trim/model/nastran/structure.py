@@ -18,7 +18,7 @@ import numpy as np
 from mdao_trim.model.grid_records import Cmass2, Conm2, Rbe2, Spc1, Suport, parse_components
 from mdao_trim.model.nastran import elements as element_cards
 from mdao_trim.model.nastran import rigid
-from mdao_trim.model.nastran.coordinates import grid_axes
+from mdao_trim.model.nastran.coordinates import cd_to_basic, grid_axes
 from mdao_trim.model.nastran.unsupported import summarize
 from mdao_trim.model.structure import Bar, Grid, Structure
 
@@ -187,7 +187,7 @@ def _bar(model, elem, xyz, bad: list[tuple], checked: set) -> Bar | None:
             raise ValueError(f"PBAR {prop.pid}: NSM = {prop.nsm} must be finite")
         checked.add(prop.pid)
     if elem.x is not None and not np.isnan(np.asarray(elem.x, dtype=float)).all():
-        v = _cd_to_basic(model, ga, elem.x)  # in the CD system of GA
+        v = cd_to_basic(model, ga, elem.x)  # in the CD system of GA
     elif elem.g0 is not None:
         if int(elem.g0) not in xyz:
             raise ValueError(f"CBAR {eid}: G0 = {elem.g0} is not a GRID (orientation by G0)")
@@ -200,8 +200,8 @@ def _bar(model, elem, xyz, bad: list[tuple], checked: set) -> Bar | None:
         ga=ga,
         gb=gb,
         v=v,
-        wa=_cd_to_basic(model, ga, elem.wa),
-        wb=_cd_to_basic(model, gb, elem.wb),
+        wa=cd_to_basic(model, ga, elem.wa),
+        wb=cd_to_basic(model, gb, elem.wb),
         A=prop.A,
         I1=prop.i1,
         I2=prop.i2,
@@ -214,12 +214,6 @@ def _bar(model, elem, xyz, bad: list[tuple], checked: set) -> Bar | None:
         alpha=mat.a or 0.0,
         tref=mat.tref or 0.0,
     )
-
-
-def _cd_to_basic(model, nid, vector) -> np.ndarray:
-    """A vector given in grid ``nid``'s displacement system (CD), in basic."""
-    vector = np.asarray(vector, dtype=float)
-    return grid_axes(model, nid).T @ vector if model.nodes[nid].cd else vector
 
 
 def _masses(model, xyz, bad: list[tuple]) -> tuple[list[Conm2], list[Cmass2]]:
