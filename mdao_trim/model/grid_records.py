@@ -17,16 +17,18 @@ COMPONENTS = "123456"
 _COMPONENT_SET = frozenset(COMPONENTS)
 
 
-def parse_components(components: str | int, card: str) -> tuple[int, ...]:
+def parse_components(components, card: str) -> tuple[int, ...]:
     """Turn a NASTRAN component string such as ``"1246"`` into sorted unique ints 1..6.
 
     Parameters
     ----------
-    components : str or int
-        Digits 1-6 (translations 1-3, rotations 4-6).
+    components : str, int or sequence of int
+        Digits 1-6 (translations 1-3, rotations 4-6): ``"1246"``, ``1246`` or ``(1, 2, 4, 6)``.
     card : str
         Card name and id for the error message.
     """
+    if not isinstance(components, str | int | np.integer):
+        components = "".join(map(str, components))
     digits = set(str(components).strip())
     if not digits or not digits <= _COMPONENT_SET:
         raise ValueError(f"{card}: components {components!r} must be digits 1-6, e.g. '1246'")
@@ -94,7 +96,7 @@ class Rbe2:
     dependent: tuple[int, ...]
 
     def __post_init__(self):
-        self.components = parse_components("".join(map(str, self.components)), f"RBE2 {self.id}")
+        self.components = parse_components(self.components, f"RBE2 {self.id}")
         self.dependent = tuple(int(g) for g in self.dependent)
         if not self.dependent or self.gn in self.dependent:
             raise ValueError(f"RBE2 {self.id}: needs dependent grids other than GN {self.gn}")
@@ -109,7 +111,7 @@ class Spc1:
     grids: tuple[int, ...]
 
     def __post_init__(self):
-        self.components = parse_components("".join(map(str, self.components)), f"SPC1 {self.id}")
+        self.components = parse_components(self.components, f"SPC1 {self.id}")
         self.grids = tuple(int(g) for g in self.grids)
 
 
@@ -121,6 +123,4 @@ class Suport:
     components: tuple[int, ...]
 
     def __post_init__(self):
-        self.components = parse_components(
-            "".join(map(str, self.components)), f"SUPORT on grid {self.grid}"
-        )
+        self.components = parse_components(self.components, f"SUPORT on grid {self.grid}")

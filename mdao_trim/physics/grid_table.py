@@ -90,8 +90,6 @@ def components(value, what: str) -> np.ndarray:
     """Components 1-6 of a NASTRAN field ("1246", 1246, (1, 2, 4, 6)), sorted; blank: none."""
     if value is None or (isinstance(value, str) and not value.strip()):
         return np.zeros(0, dtype=int)
-    if not isinstance(value, str | int | np.integer):
-        if len(value) == 0:
-            return np.zeros(0, dtype=int)
-        value = "".join(map(str, value))
+    if not isinstance(value, str | int | np.integer) and len(value) == 0:
+        return np.zeros(0, dtype=int)
     return np.array(parse_components(value, what), dtype=int)
