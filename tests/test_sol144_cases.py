@@ -82,7 +82,9 @@ def test_q_above_divergence_is_solved_as_nastran_does_with_a_warning(tmp_path):
     """Past the restrained divergence pressure (436.8 lbf/ft^2) SOL 144 solves all the same
     (a free aircraft's restrained system may be far past it while it trims: the N2A BWB), so
     do we, with a warning naming q_D: the spline-DOF solution equals the dense a-set one of
-    (K_ll - q B_l^T Q_ss B_l) u_l = q B_l^T L - F_l (measured 1.5e-13), and a clamped wing
+    (K_ll - q B_l^T Q_ss B_l) u_l = q B_l^T L - F_l (measured 1.5e-13 on one machine, 1.7e-12
+    on another: the dense system's condition, 3.5e5 diagonally scaled, lets its own LAPACK
+    solve differ by up to eps x cond = 8e-11 between BLAS kernels), and a clamped wing
     there lifts against its incidence (restrained CZ per ANGLEA < 0). At q_D itself the
     system is singular and refused, naming the divergence pressure."""
     case = Sol144Case.from_deck(_write(tmp_path, _replace_trim(_goland_text(), q=500.0)))
@@ -94,7 +96,7 @@ def test_q_above_divergence_is_solved_as_nastran_does_with_a_warning(tmp_path):
     rhs = 500.0 * b_l.T @ columns.spline_loads - np.asarray(columns.inertia)[ae.l]
     u_l = np.linalg.solve(k_ll - 500.0 * b_l.T @ ae.Q_ss @ b_l, rhs)
     dense = columns.strengths + ae.G_s @ (b_l @ u_l)
-    assert np.abs(elastic - dense).max() < 1.5e-12 * np.abs(dense).max()
+    assert np.abs(elastic - dense).max() < 1.7e-11 * np.abs(dense).max()
     cz = case.lattice.coefficients[vlm.COEFFICIENT_NAMES.index("CZ")]
     alpha = case.trim_case.names.index("ANGLEA")
     assert (cz @ elastic)[alpha] < 0.0 < (cz @ columns.strengths)[alpha]

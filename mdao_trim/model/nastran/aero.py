@@ -23,6 +23,7 @@ from mdao_trim.model.nastran.controls import aelist_boxes, aelists_of, control_s
 from mdao_trim.model.nastran.coordinates import coordinate_system, parallel_rectangular
 from mdao_trim.model.nastran.dmi import read_corrections
 from mdao_trim.model.nastran.trim_cards import trim_cases
+from mdao_trim.model.nastran.unmodelled import rejected_cards
 from mdao_trim.model.nastran.unsupported import summarize
 from mdao_trim.model.panels import Panel
 from mdao_trim.model.splines import SplineSpec
@@ -42,19 +43,6 @@ def _card_id(card):
     return card.raw_fields()[1]
 
 
-def _rejected(bdf_model):
-    """(type, id) of the cards pyNastran kept unparsed, from their first line."""
-    found = []
-    for lines in bdf_model.reject_lines:
-        line = next((ln for ln in lines if ln.strip() and not ln.startswith("$")), "")
-        # Fixed format: 8-character fields, 16 for large-field (NAME*) cards.
-        width = 16 if line[:8].rstrip().endswith("*") else 8
-        fields = line.split(",") if "," in line else [line[:8], line[8 : 8 + width]]
-        fields += ["", ""]
-        found.append((fields[0].strip().rstrip("*").upper(), fields[1].strip()))
-    return found
-
-
 def check_supported(bdf_model):
     """Raise one ValueError listing every unsupported card (type, count, first ids)."""
     found = []
@@ -70,7 +58,9 @@ def check_supported(bdf_model):
             if key.upper() in UNSUPPORTED_MATRICES
         ]
     found += [
-        (kind, ident, None) for kind, ident in _rejected(bdf_model) if kind in UNSUPPORTED_CARDS
+        (kind, ident, None)
+        for kind, ident in rejected_cards(bdf_model)
+        if kind in UNSUPPORTED_CARDS
     ]
     # Cards pyNastran stores elsewhere still show in card_count.
     listed = {kind for kind, _, _ in found}

@@ -24,6 +24,7 @@ from mdao_trim.model.nastran import elements as element_cards
 from mdao_trim.model.nastran.bar_offsets import bar_vectors
 from mdao_trim.model.nastran.coordinates import grid_axes
 from mdao_trim.model.nastran.nsm import apply_nsm
+from mdao_trim.model.nastran.unmodelled import check_unmodelled
 from mdao_trim.model.nastran.unsupported import summarize
 from mdao_trim.model.structure import Bar, Grid, Structure
 
@@ -134,6 +135,7 @@ def _check_unsupported_cards(model, bad: list[tuple]):
     for eid, elem in model.masses.items():
         if elem.type not in ("CONM2", "CONM1", *masses.SCALAR_MASSES):
             bad.append((elem.type, eid, None))
+    check_unmodelled(model, bad)
     if model.epoints:  # extra points are in dynamics problems only (the QRG's EPOINT)
         ids = sorted(model.epoints)
         warnings.warn(
