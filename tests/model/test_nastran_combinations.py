@@ -86,6 +86,20 @@ def test_a_combination_is_the_sum_of_its_subcases(tmp_path):
         assert np.abs(rows[key] - value).max() <= 5e-10 * max(1.0, np.abs(value).max())  # 8.5e-11
 
 
+def test_a_plot_section_ends_the_last_combination(tmp_path):
+    """OUTPUT(POST) after the last SUBCOM (the pyNastran repository's a101x.dat, refused as
+    "SUBCOM 3: cannot read 'OUTPUT(POST)'" before) starts the post-processing section: its
+    SET and SURFACE are not the combination's."""
+    blocks = ("SUBCASE 1\n SPC = 1\n LOAD = 10\nSUBCASE 2\n SPC = 1\n LOAD = 11\n"
+              "SUBCOM 3\n SUBSEQ = 1., 1.\nOUTPUT(POST)\nSET 9 = ALL\n"
+              "SURFACE 1 SET 9 NORMAL Z\n")  # fmt: skip
+    case = StaticCase.from_deck(_strip(tmp_path, blocks))
+    one, two, three = case.solutions
+    assert case.deck.combinations[0].terms == [(1, 1.0), (2, 1.0)]
+    expected = one.displacements + two.displacements
+    assert np.abs(three.displacements - expected).max() <= 1e-14 * np.abs(expected).max()
+
+
 @pytest.mark.parametrize(
     "blocks, match",
     [("SUBCASE 1\n SPC = 1\n LOAD = 10\nSUBCOM 2\n SUBSEQ = 1., 2.\n",

@@ -25,6 +25,8 @@ from mdao_trim.model.nastran.reading import gpforce_request, temperature_set
 _BLOCK = re.compile(r"^\s*(SUBCASE|SUBCOM|SYMCOM)\s*=?\s*(\d+)\s*$", re.IGNORECASE)
 _STATEMENT = re.compile(r"^\s*([A-Z0-9]+)\s*(?:\(([^)]*)\))?\s*=\s*(.*)$", re.IGNORECASE)
 _NUMBERS = re.compile(r"^[\s,0-9.+\-EeDd]+$")
+#: OUTPUT(PLOT), OUTPUT(POST), OUTPUT(XYPLOT) ...: plot and post-processing to BEGIN BULK
+_OUTPUT_SECTION = re.compile(r"^\s*OUTPUT\s*(\(\s*[A-Z]+\s*\))?\s*$", re.IGNORECASE)
 #: output requests a SUBCOM may carry (they do not change its answer)
 _OUTPUTS = {"DISP", "DISPLACEMENT", "STRESS", "STRAIN", "FORCE", "ELFORCE", "SPCF",
             "SPCFORCES", "SPCFORCE", "OLOAD", "MPCF", "MPCFORCES", "ESE", "GPKE", "GPSTRESS",
@@ -80,6 +82,8 @@ def split(bdf_model, path) -> list[CombinationBlock]:
         return []
     kept, blocks, current, seen = [], [], None, []
     for line in cc.lines:
+        if _OUTPUT_SECTION.match(line.split("$")[0]):
+            current = None  # no block reads on into the plot / post-processing section
         m = _BLOCK.match(line.split("$")[0])
         if m:
             kind, ident = m[1].upper(), int(m[2])
