@@ -68,3 +68,14 @@ def test_superelements_are_refused(tmp_path):
     deck.write_text(HEAD + ROD + "BEGIN SUPER = 5\n" + part + "ENDDATA\n")
     with pytest.raises(ValueError, match=r"BEGIN SUPER 5 \(superelements are not modelled\)"):
         read_static(deck)
+
+
+def test_a_replication_pyNastran_cannot_expand_names_its_card(tmp_path):
+    """other/dbxdra7.bdf: a GRID of six fields replicated with a seventh ('=, *(1), =, =,
+    *(14.8), =, *(1)') stops pyNastran 1.3.4 with an IndexError that names no card; the error
+    names the card replicated."""
+    deck = tmp_path / "r.bdf"
+    replicated = "GRID,123,,25.,-60.4,0.,\n=,*(1),=,=,*(14.8),=,*(1)\n"
+    deck.write_text(HEAD + ROD + replicated + "ENDDATA\n")
+    with pytest.raises(ValueError, match=r"the replication of GRID 123: .*write the cards out"):
+        read_static(deck)

@@ -129,6 +129,12 @@ def _failed_card(exc):
     for frame, _ in traceback.walk_tb(exc.__traceback__):
         local = frame.f_locals
         fields = None
+        if frame.f_code.co_name == "_expand_replication":  # the card that '=', '*' repeat
+            old = local.get("old_card")
+            try:
+                return f"the replication of {old.field(0)} {old.field(1)}"
+            except (AttributeError, IndexError, TypeError):
+                return "a replication"
         for candidate in (local.get("card_obj"), local.get("card")):
             if callable(getattr(candidate, "field", None)) and hasattr(candidate, "nfields"):
                 fields = [candidate.field(0), candidate.field(1)]
@@ -165,7 +171,9 @@ def _pynastran(records, path, doing):
         LOG.debug("pyNastran printed: %s", printed.getvalue())
         card = _failed_card(exc)
         hint = _CARD_HINTS.get((card or "").split(" ")[0], "")
-        if not hint and isinstance(exc, IndexError):
+        if card and "replication" in card:
+            hint = " (pyNastran 1.3.4 cannot expand this replication: write the cards out)"
+        elif not hint and isinstance(exc, IndexError):
             hint = " (a field the card needs is blank or missing)"
         raise ValueError(
             f"{path}: pyNastran could not {doing}: {card + ': ' if card else ''}{exc}{hint}"
