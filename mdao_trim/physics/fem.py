@@ -126,9 +126,23 @@ class FEModel:
         K is linear in the sizing, so ``stiffness_aa(w)`` is also the directional derivative
         sum_ek w_ek dK_aa/ds_ek for any weights w. Sparse (csc), or an ndarray if ``dense``.
         """
-        k_gg = stick_stiffness(self.unit, self.edofs, sizing, self.K_gg.shape[0])
-        k_aa = self._t_ga_dense.T @ (k_gg @ self._t_ga_dense)
+        n_g = self.K_gg.shape[0]
+        blocks = np.einsum("ek,ekij->eij", sizing, self.unit).ravel()
+        # summed dense, as T_ga is: a sparse assembly of a stick costs more than its product
+        k_gg = _scatter_sum(self._block_index, blocks, n_g * n_g).reshape(n_g, n_g)
+        t_ag = self._t_ag  # T_ga^T K T_ga as two sparse-dense products (k_gg is symmetric)
+        k_aa = t_ag @ (t_ag @ k_gg).T
         return k_aa if dense else sp.csc_matrix(k_aa)
+
+    @cached_property
+    def _t_ag(self) -> sp.csr_matrix:
+        return self.T_ga.T.tocsr()
+
+    @cached_property
+    def _block_index(self) -> np.ndarray:
+        """Flat g-set index (row * n_g + column) of every entry of the bars' 12 x 12 blocks."""
+        n_g = self.K_gg.shape[0]
+        return (self.edofs[:, :, None] * n_g + self.edofs[:, None, :]).ravel()
 
     def sizing_jacobian(self, u_a: np.ndarray, dense: bool = False):
         """d(K_aa u_a)/d sizing, (n_a, 4 n_bar); column 4 * bar_index + k.
@@ -175,6 +189,14 @@ class FEModel:
         u_e = (self.T_ga @ u_a)[self.edofs]
         p_e = (self.T_ga @ psi_a)[self.edofs]
         return np.einsum("ei,ekij,ej->ek", p_e, self.unit, u_e)
+
+
+def _scatter_sum(index, values, size) -> np.ndarray:
+    """``out[index] += values`` over repeated indices, (size,); complex values too (a complex
+    step through the sizing)."""
+    if np.iscomplexobj(values):
+        return _scatter_sum(index, values.real, size) + 1j * _scatter_sum(index, values.imag, size)
+    return np.bincount(index, values, minlength=size)
 
 
 def assemble(structure: Structure, check_singular: bool = True) -> FEModel:

@@ -137,7 +137,7 @@ class SplineLoads:
 
     def __init__(self, b_l, basis):
         self.b_l, self._rows, self._factor = b_l, basis[0], None
-        self._b_b = b_l[self._rows]
+        self._b_b, self._b_l_t = b_l[self._rows], b_l.T.tocsr()  # B_l^T for the span check
 
     def coefficients(self, v):
         """h with ``B_l^T h = v`` to `SPAN_RTOL`, or None (v not a spline load, or not 1-D)."""
@@ -154,4 +154,4 @@ class SplineLoads:
             return None
         h = np.zeros(self.b_l.shape[0])
         h[self._rows] = cho_solve(self._factor, b_b @ v)
-        return h if np.abs(self.b_l.T @ h - v).max() <= SPAN_RTOL * np.abs(v).max() else None
+        return h if np.abs(self._b_l_t @ h - v).max() <= SPAN_RTOL * np.abs(v).max() else None
