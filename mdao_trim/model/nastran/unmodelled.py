@@ -58,10 +58,9 @@ def check_unmodelled(bdf_model, bad: list):
     `HARMLESS` (nor aerodynamic), every superelement, every contact or glue selection, and
     inertia relief (PARAM INREL)."""
     for kind, ident in rejected_cards(bdf_model):
-        if kind == "MDLPRM":
-            bad += [("MDLPRM", key, "not modelled") for key in _mdlprm_keys(bdf_model)]
-        elif kind not in HARMLESS and not _AERODYNAMIC.match(kind):
+        if kind != "MDLPRM" and kind not in HARMLESS and not _AERODYNAMIC.match(kind):
             bad.append((kind, ident or None, "pyNastran cannot read it; not modelled"))
+    bad += [("MDLPRM", key, "not modelled") for key in _mdlprm_keys(bdf_model)]
     for seid in sorted(bdf_model.superelement_models):
         bad.append(("BEGIN SUPER", seid, "superelements are not modelled"))
     for name in _SUPERELEMENTS:
