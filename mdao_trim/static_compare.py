@@ -15,7 +15,7 @@ every number both have in the subcases both have, as `f06_compare` does for SOL 
   margins are not compared).
 
 NASTRAN prints SPC forces of the constrained grids only, and the balance of the grids GPFORCE
-asks for: only those are compared; solid elements' stress tables are not read.
+asks for: only those are compared.
 """
 
 import numpy as np
@@ -61,7 +61,8 @@ def _stresses(ours, nastran, missing):
 
 def _keyed(name, rows) -> dict:
     """Our rows of a stress table by the f06 reader's keys: shells (element, grid, fibre
-    row), composites (element, ply), beams (element, grid), bars and rods (element,)."""
+    row), composites (element, ply), beams and solids (element, grid), bars and rods
+    (element,)."""
     out, seen = {}, {}
     for row in rows:
         ident = tuple(row["id"])

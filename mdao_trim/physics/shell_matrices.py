@@ -6,8 +6,6 @@ translational mass.
 
 from __future__ import annotations
 
-from functools import partial
-
 import numpy as np
 
 from mdao_trim.physics import card_sections as sections
@@ -18,14 +16,14 @@ from mdao_trim.physics.shell_plane import QUAD_GAUSS, quad_shape
 from mdao_trim.physics.sparse_assembly import grid_dofs
 
 
-def shell_theta(xyz_e, f, projected=mcid_theta) -> np.ndarray:
-    """Material angle (rad) of each shell: THETA, or the MCID x axis ``projected`` on the
-    element (`shell.mcid_theta`; a quadratic shell's `shell_quadratic.mcid_theta`)."""
+def shell_theta(xyz_e, f) -> np.ndarray:
+    """Material angle (rad) of each shell: THETA, or the MCID x axis projected on the element
+    (`shell.mcid_theta`; of a CQUAD8 / CTRIA6 give its corners, whose axes are its own)."""
     axis = f["mcid_axis"]
     mcid = ~np.isnan(axis[:, 0])
     theta = f["theta"].astype(float).copy()
     if mcid.any():
-        theta[mcid] = projected(xyz_e[mcid], axis[mcid])
+        theta[mcid] = mcid_theta(xyz_e[mcid], axis[mcid])
     return theta
 
 
@@ -107,7 +105,7 @@ def quadratic_shells(s, pids, xyz, g, f, coupled):
     xe = xyz[g]
     _refuse_curved(s, card, xe, g, f.get("ids"))
     abd, shear, mu = _sections(s, pids, f)
-    theta = shell_theta(xe, f, partial(shell_quadratic.mcid_theta, card))
+    theta = shell_theta(xe[:, : shell_quadratic.CORNERS[card]], f)
     link = rigid_links(shell_quadratic.offsets(card, xe))
     k = shell_quadratic.stiffness(card, xe, abd, shear, theta)
     k = np.swapaxes(link, 1, 2) @ k @ link

@@ -35,7 +35,7 @@ from __future__ import annotations
 import numpy as np
 
 from mdao_trim.physics.laminate import real_or_complex, rotate_section
-from mdao_trim.physics.shell import plane_map, to_basic, unit
+from mdao_trim.physics.shell import plane_map, quad4_frame, to_basic, tria3_frame
 from mdao_trim.physics.shell_plane import plane_rows
 
 _G3 = np.sqrt(0.6)
@@ -184,18 +184,12 @@ def _kirchhoff_penalty(card, xy, shear, abd):
 
 
 def frame(card, xyz) -> tuple[np.ndarray, np.ndarray]:
-    """Element axes (n, 3, 3) (rows x, y, z in basic) and the grids projected on the plane
-    through the corners' centroid (n, m, 2); distance of each grid from it (n, m)."""
+    """Element axes (n, 3, 3) (rows x, y, z in basic: the corners' CQUAD4 / CTRIA3 axes,
+    `shell.quad4_frame`) and the grids projected on the plane through the corners' centroid
+    (n, m, 2); distance of each grid from it (n, m)."""
     xyz = np.asarray(xyz, dtype=float)
     c = xyz[:, : CORNERS[card]]
-    if card == "CQUAD8":
-        d13, d24 = c[:, 2] - c[:, 0], c[:, 3] - c[:, 1]
-        ez = unit(np.cross(d13, d24))
-        ex = unit(unit(d13) - unit(d24))
-    else:
-        ex = unit(c[:, 1] - c[:, 0])
-        ez = unit(np.cross(c[:, 1] - c[:, 0], c[:, 2] - c[:, 0]))
-    rot = np.stack([ex, np.cross(ez, ex), ez], axis=1)
+    rot, _ = (quad4_frame if card == "CQUAD8" else tria3_frame)(c)
     local = np.einsum("nij,nkj->nki", rot, xyz - c.mean(axis=1, keepdims=True))
     return rot, local[..., :2], local[..., 2]
 
@@ -254,15 +248,6 @@ def curved(card, xyz) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     nn, _ = area_integrals(card, xyz)
     far = np.abs(h).max(axis=1)
     return far > FLAT_RTOL * np.sqrt(nn.sum(axis=(1, 2))), far, np.abs(h).argmax(axis=1)
-
-
-def mcid_theta(card, xyz, axis) -> np.ndarray:
-    """THETA (n,) (rad, from G1 -> G2) of a material x axis in basic (n, 3), projected on the
-    element plane (MCID)."""
-    rot, xy, _ = frame(card, xyz)
-    a = np.einsum("nij,nj->ni", rot, np.asarray(axis, dtype=float))
-    side = xy[:, 1] - xy[:, 0]
-    return np.arctan2(a[:, 1], a[:, 0]) - np.arctan2(side[:, 1], side[:, 0])
 
 
 def offsets(card, xyz) -> np.ndarray:

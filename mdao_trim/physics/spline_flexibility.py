@@ -80,12 +80,14 @@ class SplineFlexibility:
         The l-set and SUPORT DOF in the a-set.
     basis : tuple, optional
         `spline_basis` of B_l (kept by the caller across stiffnesses; else formed here).
+    b_l : sparse csr (n_s, n_l), optional
+        B's l columns, when the caller keeps them across stiffnesses (else taken here).
     """
 
-    def __init__(self, k_ll, k_lr, m_aa, b, l, r, basis=None):
+    def __init__(self, k_ll, k_lr, m_aa, b, l, r, basis=None, b_l=None):
         self.k_ll, self.l, self.r = k_ll, l, r
         b = sp.csr_matrix(b)
-        self.b_l = b[:, l].tocsr()
+        self.b_l = b[:, l].tocsr() if b_l is None else b_l
         rows, p = spline_basis(self.b_l) if basis is None else basis
         self.n_a = n_a = b.shape[1]
         d_l = -k_ll.solve(np.asarray(sp.csr_matrix(k_lr).toarray())) if r.size else None

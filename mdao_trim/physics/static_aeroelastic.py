@@ -190,7 +190,9 @@ class StaticAeroelastic:
     def _flexibility(self, k_ll, k_aa):
         k_lr = sp.csc_matrix(k_aa)[:, self.r].tocsr()[self.l]  # the r columns first: n_r of n_a
         basis = self.spline_basis
-        return SplineFlexibility(k_ll, k_lr, self.fe.M_aa, self.B, self.l, self.r, basis)
+        return SplineFlexibility(
+            k_ll, k_lr, self.fe.M_aa, self.B, self.l, self.r, basis, b_l=self.B_l
+        )
 
     @cached_property
     def B_l(self):

@@ -96,8 +96,8 @@ def test_a_plot_section_ends_the_last_combination(tmp_path):
     case = StaticCase.from_deck(_strip(tmp_path, blocks))
     one, two, three = case.solutions
     assert case.deck.combinations[0].terms == [(1, 1.0), (2, 1.0)]
-    expected = one.displacements + two.displacements
-    assert np.abs(three.displacements - expected).max() <= 1e-14 * np.abs(expected).max()
+    # factors of 1: the combination is the plain sum, to the last bit (measured 0)
+    np.testing.assert_array_equal(three.displacements, one.displacements + two.displacements)
 
 
 @pytest.mark.parametrize(
